@@ -1,5 +1,5 @@
 /* tpjb coeffs [CASE] [--set KEY=VALUE ...] [--freq LIST] [--speeds LIST]
- *             [--massless-pads] [-o DIR] [--json]
+ *             [--massless-pads] [-o DIR [--plots]] [--json]
  * Dynamic coefficients at the case's equilibrium (full matrices and the
  * reduced 2x2 at each whirl frequency), and optionally a speed table. */
 #include <math.h>
@@ -12,7 +12,7 @@
 static void coeffs_usage(FILE *out) {
   fprintf(out,
           "usage: tpjb coeffs [CASE] [--set KEY=VALUE ...] [--freq LIST] [--speeds LIST]\n"
-          "                   [--massless-pads] [-o DIR] [--json]\n"
+          "                   [--massless-pads] [-o DIR [--plots]] [--json]\n"
           "  CASE            YAML file or built-in case name (default %s)\n"
           "  --set           override an input value by its dotted key path\n"
           "  --freq LIST     whirl frequencies of the reduced coefficients, comma\n"
@@ -24,6 +24,9 @@ static void coeffs_usage(FILE *out) {
           "  --massless-pads leave the pad inertia out of the reduction\n"
           "  -o DIR          write DIR/summary.json, padN.csv, coefficients.csv,\n"
           "                  coefficients_{K,C,M}.csv, speed_table.csv\n"
+          "  --plots         with -o: DIR/plots/*.png|svg: the pads' fields and the\n"
+          "                  reduced K, C against speed and whirl frequency (PLplot;\n"
+          "                  also with output.plots: true in the case)\n"
           "  --json          print the summary document on stdout (nothing else)\n",
           TPJB_IO_DEFAULT_CASE);
 }
@@ -48,7 +51,8 @@ static int worse(int a, int b) {
 
 int cmd_coeffs(int argc, char **argv) {
   const char *source = NULL, *outdir = NULL, *freq_text = "1x", *speeds_text = NULL;
-  int json = 0, n_sets = 0, rc = EXIT_OK, massless = 0;
+  int json = 0, n_sets = 0, rc = EXIT_OK, massless = 0, plots = 0;
+  tpjb_io_output oo = {TPJB_FORMAT_CSV, 0, 0, 0};
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
   double freq[CLI_MAX_LIST], speeds[CLI_MAX_LIST];
   int ratio[CLI_MAX_LIST], nf = 0, ns = 0;
@@ -65,6 +69,8 @@ int cmd_coeffs(int argc, char **argv) {
     }
     if (r == 0 && !strcmp(s, "--massless-pads")) {
       massless = 1;
+    } else if (r == 0 && !strcmp(s, "--plots")) {
+      plots = 1;
     } else if (r == 0 && (!strcmp(s, "--freq") || !strcmp(s, "--speeds"))) {
       const char *v = cli_value("coeffs", argc, argv, &a);
       if (!v) r = -1;
@@ -95,6 +101,11 @@ int cmd_coeffs(int argc, char **argv) {
     return rc;
   }
   if (!source) source = TPJB_IO_DEFAULT_CASE;
+  if (plots && !outdir) {
+    fprintf(stderr, "tpjb coeffs: --plots needs -o DIR\n");
+    free(sets);
+    return EXIT_USAGE;
+  }
 
   tpjb_ctx *ctx = NULL;
   if (tpjb_ctx_create(NULL, &ctx)) {
@@ -114,7 +125,7 @@ int cmd_coeffs(int argc, char **argv) {
   tpjb_dyncoef_params_default(&dp);
   dp.pad_inertia = !massless;
   int st = (c && res && full && red && sres && sfull && sred && rows)
-               ? tpjb_io_case_read(source, sets, n_sets, c, ctx)
+               ? tpjb_io_case_read_output(source, sets, n_sets, c, &oo, ctx)
                : TPJB_ERR_NOMEM;
   if (st < 0) {
     fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
@@ -187,6 +198,10 @@ int cmd_coeffs(int argc, char **argv) {
   doc.speeds = rows;
   if (outdir) {
     int so = tpjb_io_write_coeffs(outdir, &doc, ctx);
+    /* the pictures are drawn from the folder's files (tpjb plot DIR) */
+    if (so >= 0 && (plots || oo.plots)) so = tpjb_io_write_plots(outdir, 0, ctx);
+    if (so >= 0 && (plots || oo.plots) && tpjb_io_is_coeffs_folder(outdir))
+      so = tpjb_io_write_coeffs_plots(outdir, 0, ctx);
     if (so < 0) {
       fprintf(stderr, "tpjb coeffs: %s\n", tpjb_ctx_message(ctx));
       rc = worse(rc, cli_exit_code(so));

@@ -15,8 +15,32 @@ static void plot_usage(FILE *out) {
           "  --svg     SVG files only\n"
           "  --report  also write DIR/report.html (rewritten anyway when present)\n"
           "Writes DIR/plots/*.png|svg; a sweep folder (sweep_plan.json) gets its\n"
-          "sweep plots: rerun tpjb sweep on it to redraw them.\n");
+          "sweep plots: rerun tpjb sweep on it to redraw them.\n"
+          "A rotor folder (tpjb rotor -o DIR) gets the rotor plots (Campbell diagram,\n"
+          "critical speed map, mode shapes, Bode plots, orbits; no report).\n");
 }
+
+/* ---- folder kind: rotor (tpjb rotor -o DIR, recognised by summary.json
+ * "kind": "rotor" or rotor_nodes.csv): the rotor plots only ---- */
+static int plot_rotor_folder(const char *dir, unsigned formats, int report) {
+  if (report) {
+    fprintf(stderr, "tpjb plot: --report: %s is a rotor results folder (no report; "
+                    "its plots go to %s/plots/)\n", dir, dir);
+    return EXIT_USAGE;
+  }
+  tpjb_ctx *ctx = NULL;
+  if (tpjb_ctx_create(NULL, &ctx)) return EXIT_INTERNAL;
+  int st = tpjb_io_write_rotor_plots(dir, formats, ctx), rc = EXIT_OK;
+  if (st) {
+    fprintf(stderr, "tpjb plot: %s\n", tpjb_ctx_message(ctx));
+    rc = cli_exit_code(st);
+  } else {
+    printf("rotor plots written to %s/plots/\n", dir);
+  }
+  tpjb_ctx_destroy(&ctx);
+  return rc;
+}
+/* ---- end of the rotor block ---- */
 
 int cmd_plot(int argc, char **argv) {
   const char *dir = NULL;
@@ -47,9 +71,16 @@ int cmd_plot(int argc, char **argv) {
     fprintf(stderr, "tpjb plot: no results folder given (tpjb plot DIR)\n");
     return EXIT_USAGE;
   }
+  if (tpjb_io_is_rotor_folder(dir)) /* rotor block (above) */
+    return plot_rotor_folder(dir, formats, report);
   tpjb_ctx *ctx = NULL;
   if (tpjb_ctx_create(NULL, &ctx)) return EXIT_INTERNAL;
   int st = tpjb_io_write_plots(dir, formats, ctx);
+  /* ---- folder kind: coefficients (tpjb coeffs -o DIR, recognised by
+   * coefficients.csv or speed_table.csv): also the coefficient plots ---- */
+  if (st == 0 && tpjb_io_is_coeffs_folder(dir))
+    st = tpjb_io_write_coeffs_plots(dir, formats, ctx);
+  /* ---- end of the coefficients block ---- */
   char path[4096];
   snprintf(path, sizeof path, "%s/report.html", dir);
   if (st == 0 && (report || access(path, F_OK) == 0))

@@ -1,4 +1,4 @@
-/* tpjb rotor [CASE] [--set KEY=VALUE ...] [-o DIR] [--json]
+/* tpjb rotor [CASE] [--set KEY=VALUE ...] [-o DIR] [--json] [--plots]
  *
  * The analyses of a rotor case (its `analysis:` section): static solution
  * and bearing loads, undamped critical speed map, damped eigenvalues over
@@ -16,13 +16,16 @@
 
 static void rotor_usage(FILE *out) {
   fprintf(out,
-          "usage: tpjb rotor [CASE] [--set KEY=VALUE ...] [-o DIR] [--json]\n"
+          "usage: tpjb rotor [CASE] [--set KEY=VALUE ...] [-o DIR] [--json] [--plots]\n"
           "  CASE      rotor case (YAML with a rotor: section) or built-in name\n"
           "            (default %s; also rotor-paper000-w2, -w3)\n"
           "  --set     override an input value by its dotted key path,\n"
           "            e.g. --set analysis.bearing_frequency=mode\n"
           "  -o DIR    write DIR/summary.json and the CSV tables\n"
-          "  --json    print the summary document on stdout (nothing else)\n",
+          "  --json    print the summary document on stdout (nothing else)\n"
+          "  --plots   with -o: DIR/plots/*.png|svg (PLplot): rotor model, Campbell\n"
+          "            diagram, critical speed map, mode shapes, Bode plots, orbits\n"
+          "            (as output.plots: true; tpjb plot DIR redraws them)\n",
           DEFAULT_ROTOR_CASE);
 }
 
@@ -98,7 +101,7 @@ static int tabulated(tpjb_rotor *r, const tpjb_io_rotor_analysis *a,
 
 int cmd_rotor(int argc, char **argv) {
   const char *source = NULL, *outdir = NULL;
-  int json = 0, n_sets = 0, rc = EXIT_OK;
+  int json = 0, n_sets = 0, rc = EXIT_OK, plots = 0;
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
   if (!sets) return EXIT_INTERNAL;
   cli_args o = {"rotor", NULL, NULL, sets, 0, 0};
@@ -106,6 +109,10 @@ int cmd_rotor(int argc, char **argv) {
     const char *s = argv[a];
     int r = cli_common_arg(&o, argc, argv, &a);
     if (r > 0) continue;
+    if (r == 0 && !strcmp(s, "--plots")) {
+      plots = 1;
+      continue;
+    }
     if (r == 0 && (!strcmp(s, "--help") || !strcmp(s, "-h"))) {
       rotor_usage(stdout);
       free(sets);
@@ -120,6 +127,11 @@ int cmd_rotor(int argc, char **argv) {
   json = o.json;
   n_sets = o.n_sets;
   if (!source) source = DEFAULT_ROTOR_CASE;
+  if (plots && !outdir) {
+    fprintf(stderr, "tpjb rotor: --plots needs -o DIR\n");
+    free(sets);
+    return EXIT_USAGE;
+  }
   tpjb_ctx *ctx = NULL;
   if (tpjb_ctx_create(NULL, &ctx)) {
     free(sets);
@@ -268,6 +280,12 @@ int cmd_rotor(int argc, char **argv) {
   d.timing = tpjb_wall_time() - t0;
   if (outdir) {
     int so = tpjb_io_write_rotor(outdir, &d, ctx);
+    /* the plots, drawn from the folder's files as tpjb plot DIR does */
+    const tpjb_io_output *oo = &w.rc->output;
+    if (oo->vtk || oo->report || oo->format != TPJB_FORMAT_CSV)
+      fprintf(stderr, "tpjb rotor: warning: output.vtk, output.report and output.format "
+                      "apply to bearing cases (ignored for a rotor case)\n");
+    if (so >= 0 && (plots || oo->plots)) so = tpjb_io_write_rotor_plots(outdir, 0, ctx);
     if (so < 0) {
       fprintf(stderr, "tpjb rotor: %s\n", tpjb_ctx_message(ctx));
       rc = cli_exit_code(so);

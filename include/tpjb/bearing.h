@@ -331,6 +331,10 @@ const double *tpjb_bearing_pad_temperature(const tpjb_bearing *b, int pad,
 /* TEHD: the added film thickness of a pad (m, cells: pad deformation -
  * journal growth + housing growth), NULL below TEHD. */
 const double *tpjb_bearing_pad_deformation(const tpjb_bearing *b, int pad);
+/* TEHD: the finite-element body of a pad (borrowed: its mesh, and the
+ * nodal temperatures and displacements of the last solve), NULL below
+ * TEHD or before a solve. */
+const tpjb_solid *tpjb_bearing_pad_solid(const tpjb_bearing *b, int pad);
 /* Pad-face temperature (K) of cell c of a THD solve (NAN for HD). */
 double tpjb_bearing_pad_face_temperature(const tpjb_bearing *b, int pad,
                                          int c);

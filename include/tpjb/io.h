@@ -130,6 +130,15 @@ void tpjb_io_coeffs_print(FILE *out, const tpjb_io_coeffs *d);
  * file whole or not at all. Creates DIR when missing. */
 int tpjb_io_write_coeffs(const char *dir, const tpjb_io_coeffs *d,
                          tpjb_ctx *ctx);
+/* 1 when DIR holds the coefficient tables of tpjb coeffs
+ * (coefficients.csv or speed_table.csv), else 0. */
+int tpjb_io_is_coeffs_folder(const char *dir);
+/* The coefficient plots of such a folder, read back from those files,
+ * into DIR/plots/ (plot.c; the list in docs/user/output.md): the reduced
+ * K and C against speed (a speed table) and against whirl frequency
+ * (several frequencies). formats: TPJB_PLOT_* (0: both). */
+int tpjb_io_write_coeffs_plots(const char *dir, unsigned formats,
+                               tpjb_ctx *ctx);
 
 /* What `tpjb stability` reports (all borrowed; NULL/0 when not computed). */
 typedef struct {
@@ -181,8 +190,11 @@ enum { TPJB_PLOT_PNG = 1u, TPJB_PLOT_SVG = 2u };
 int tpjb_io_write_plots(const char *dir, unsigned formats, tpjb_ctx *ctx);
 
 /* ParaView files of the film of every pad on its 3D geometry (points at
- * radius r_journal(theta, z) + xi h, xi across the film): DIR/padN.vts
- * (VTK XML structured grid, point data h, p, T, xi) and DIR/results.pvd. */
+ * radius r_journal(theta, z) + xi h, xi across the film):
+ * DIR/vtk/padN_film.vts (VTK XML structured grid, point data h, p, T, xi),
+ * for TEHD each pad's finite-element body DIR/vtk/padN_body.vtu
+ * (unstructured hexahedra, point data temperature_C, displacement_m), and
+ * DIR/results.pvd. */
 int tpjb_io_write_vtk(const char *dir, const tpjb_case *c,
                       const tpjb_bearing *b, const tpjb_bearing_result *r,
                       tpjb_ctx *ctx);
@@ -240,7 +252,8 @@ int tpjb_io_sweep_record(const tpjb_io_sweep *s, const char *dir, int k,
                          const tpjb_case *c, int status, int exit_code,
                          const char *message, const tpjb_bearing_result *r,
                          tpjb_ctx *ctx);
-/* The table of every recorded point: DIR/sweep.csv, DIR/sweep.json and
+/* The table of every recorded point: DIR/sweep.csv, DIR/sweep.json,
+ * DIR/sweep.h5 (the base case's output.format: hdf5) and
  * (plot_formats != 0) the sweep plots; *n_missing points without a
  * record, *n_failed failed points, *worst the largest exit code. */
 int tpjb_io_sweep_finish(const tpjb_io_sweep *s, const char *dir,
@@ -277,6 +290,7 @@ typedef struct {
   char name[128];
   tpjb_rotor_params rotor;
   tpjb_io_rotor_analysis analysis;
+  tpjb_io_output output;  /* the case's output: section (plots) */
 } tpjb_io_rotor_case;
 
 /* Read a rotor case (file or built-in name, --set overrides as for
@@ -328,6 +342,14 @@ void tpjb_io_rotor_print(FILE *out, const tpjb_io_rotor_results *d);
  * unbalance_response.csv, each whole or not at all. */
 int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d,
                         tpjb_ctx *ctx);
+/* 1 when DIR is a results folder of tpjb rotor (summary.json "kind":
+ * "rotor", or rotor_nodes.csv), else 0. */
+int tpjb_io_is_rotor_folder(const char *dir);
+/* The rotor plots of such a folder, read back from its files, into
+ * DIR/plots/ (rotor_plot.c; the list in docs/user/output.md): formats is
+ * a set of TPJB_PLOT_* (0: both). */
+int tpjb_io_write_rotor_plots(const char *dir, unsigned formats,
+                              tpjb_ctx *ctx);
 
 #ifdef __cplusplus
 }

@@ -842,3 +842,10 @@ const double *tpjb_bearing_pad_deformation(const tpjb_bearing *b, int pad) {
     return NULL;
   return t->w[pad];
 }
+
+const tpjb_solid *tpjb_bearing_pad_solid(const tpjb_bearing *b, int pad) {
+  struct tpjb__thd *t = *tpjb__bearing_thd_slot((tpjb_bearing *)b);
+  if (!t || !t->started || !t->tehd || pad < 0 || pad >= t->n_pads)
+    return NULL;
+  return t->S[pad];
+}

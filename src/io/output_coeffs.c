@@ -279,10 +279,18 @@ static int write_string(const char *dir, const char *name, char *js, tpjb_ctx *c
   return st;
 }
 
+/* A CSV number: "%.10g" (or the given format), empty when not finite (no
+ * NaN in outputs). */
+static void csv_num(FILE *f, const char *fmt, double v, int comma) {
+  if (comma) fputc(',', f);
+  if (isfinite(v)) fprintf(f, fmt, v);
+}
+
 static void csv_reduced_row(FILE *f, const tpjb_dyncoef_reduced *r, double speed) {
-  fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g",
-          HZ(r->Omega), r->Omega / speed, r->K[0][0], r->K[0][1], r->K[1][0],
-          r->K[1][1], r->C[0][0], r->C[0][1], r->C[1][0], r->C[1][1]);
+  const double v[10] = {HZ(r->Omega), speed > 0 ? r->Omega / speed : NAN,
+                        r->K[0][0], r->K[0][1], r->K[1][0], r->K[1][1],
+                        r->C[0][0], r->C[0][1], r->C[1][0], r->C[1][1]};
+  for (int k = 0; k < 10; k++) csv_num(f, "%.10g", v[k], k > 0);
 }
 
 static const char *const reduced_header =
@@ -300,7 +308,7 @@ static int write_matrix_csv(const char *dir, const char *name,
   fprintf(t.f, "\n");
   for (int i = 0; i < f->n; i++) {
     fprintf(t.f, "%s", f->name[i]);
-    for (int j = 0; j < f->n; j++) fprintf(t.f, ",%.12g", a[i * f->n + j]);
+    for (int j = 0; j < f->n; j++) csv_num(t.f, "%.12g", a[i * f->n + j], 1);
     fprintf(t.f, "\n");
   }
   return text_write(&t, dir, name, ctx);
@@ -336,10 +344,12 @@ int tpjb_io_write_coeffs(const char *dir, const tpjb_io_coeffs *d,
       for (int k = 0; k < d->n_speeds; k++) {
         const tpjb_io_coeff_point *q = &d->speeds[k];
         for (int m = 0; m < (q->full ? q->n_red : 1); m++) {
-          fprintf(t.f, "%.10g,%.10g,%d,%.10g,%.10g,%.10g,%.10g,", HZ(q->speed),
-                  60 * HZ(q->speed), q->res->converged, q->res->eccentricity_ratio,
-                  q->res->attitude_angle * RAD2DEG, q->res->journal[0],
-                  q->res->journal[1]);
+          const double v[7] = {HZ(q->speed), 60 * HZ(q->speed), q->res->converged,
+                               q->res->eccentricity_ratio,
+                               q->res->attitude_angle * RAD2DEG, q->res->journal[0],
+                               q->res->journal[1]};
+          for (int j = 0; j < 7; j++) csv_num(t.f, j == 2 ? "%.0f" : "%.10g", v[j], j > 0);
+          fputc(',', t.f);
           if (q->full) csv_reduced_row(t.f, &q->red[m], q->speed);
           else fprintf(t.f, ",,,,,,,,,");
           fprintf(t.f, "\n");

@@ -70,6 +70,19 @@ typedef struct {
 int tpjb__results_read(const char *dir, tpjb__results *r, tpjb_ctx *ctx);
 void tpjb__results_free(tpjb__results *r);
 
+/* A CSV table of numbers read by its header: any column names, an empty
+ * field is NAN (no value). Errors are TPJB_ERR_INPUT naming the file and
+ * line. */
+typedef struct {
+  int rows, cols;
+  char (*names)[64]; /* cols */
+  double *v;         /* rows x cols, row-major */
+} tpjb__csv;
+int tpjb__csv_read(const char *path, tpjb__csv *t, tpjb_ctx *ctx);
+int tpjb__csv_col(const tpjb__csv *t, const char *name); /* -1: none */
+double tpjb__csv_value(const tpjb__csv *t, int row, int col); /* NAN */
+void tpjb__csv_free(tpjb__csv *t);
+
 /* Lookups in a JSON document by a dotted path ("journal.e_x_m",
  * "pads.0.T_max_C"); NAN / NULL when missing or not of that type. */
 double tpjb__jnum(const json_t *root, const char *path);

@@ -10,21 +10,17 @@
 
 #include "post_impl.h"
 
-/* A CSV file of numbers with a known header: rows x cols values. */
-typedef struct {
-  double *v;
-  int rows, cols;
-} table;
-
-static int read_table(const char *path, const char *const *heads, int n_heads,
-                      int optional_from, table *t, tpjb_ctx *ctx) {
+/* A CSV file of numbers: the header's names (checked against heads[]
+ * when given: heads[0..optional_from-1] required, the rest all or none),
+ * rows x cols values; allow_empty: an empty field is NAN (no value). */
+static int csv_parse(const char *path, const char *const *heads, int n_heads,
+                     int optional_from, int allow_empty, tpjb__csv *t,
+                     tpjb_ctx *ctx) {
   char *text;
   size_t len;
-  t->v = NULL;
-  t->rows = t->cols = 0;
+  memset(t, 0, sizeof *t);
   int st = tpjb__read_file(path, &text, &len, ctx);
   if (st) return st;
-  /* header: heads[0..optional_from-1] required, the rest all or none */
   char *line = text, *nl = strchr(line, '\n');
   if (!nl) {
     free(text);
@@ -32,20 +28,38 @@ static int read_table(const char *path, const char *const *heads, int n_heads,
   }
   *nl = '\0';
   if (nl > line && nl[-1] == '\r') nl[-1] = '\0';
-  int cols = 0;
+  int cols = 0, cap_names = 16;
+  char(*names)[64] = malloc(cap_names * sizeof *names);
   char *save = NULL;
-  for (char *tok = strtok_r(line, ",", &save); tok;
+  for (char *tok = names ? strtok_r(line, ",", &save) : NULL; tok;
        tok = strtok_r(NULL, ",", &save)) {
-    if (cols >= n_heads || strcmp(tok, heads[cols])) {
+    if (heads && (cols >= n_heads || strcmp(tok, heads[cols]))) {
+      free(names);
       free(text);
       return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                         "%s:1: unexpected column '%s' (expected '%s')", path,
                         tok, cols < n_heads ? heads[cols] : "(end of line)");
     }
-    cols++;
+    if (cols == cap_names) {
+      cap_names *= 2;
+      char(*nn)[64] = realloc(names, cap_names * sizeof *names);
+      if (!nn) {
+        free(names);
+        names = NULL;
+        break;
+      }
+      names = nn;
+    }
+    snprintf(names[cols++], 64, "%s", tok);
   }
-  if (cols != optional_from && cols != n_heads) {
+  if (!names) {
     free(text);
+    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s: out of memory", path);
+  }
+  if (heads ? cols != optional_from && cols != n_heads : cols == 0) {
+    free(names);
+    free(text);
+    if (!heads) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s:1: no columns", path);
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "%s:1: %d columns, expected %d or %d", path, cols,
                       optional_from, n_heads);
@@ -77,26 +91,65 @@ static int read_table(const char *path, const char *const *heads, int n_heads,
       char *end;
       errno = 0;
       double x = strtod(q, &end);
-      if (end == q || (*end != ',' && c < cols - 1) ||
-          (c == cols - 1 && *end != '\0' && *end != '\r') || !isfinite(x)) {
+      int last = c == cols - 1;
+      int empty = last ? *q == '\0' || *q == '\r' : *q == ',';
+      if (allow_empty && end == q && empty) {
+        x = NAN; /* an empty field */
+      } else if (end == q || (*end != ',' && !last) ||
+                 (last && *end != '\0' && *end != '\r') || !isfinite(x)) {
+        st = TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                        "%s:%d: column %d (%s): expected a finite number%s",
+                        path, lineno, c + 1, names[c],
+                        allow_empty ? " or an empty field" : "");
         free(v);
         free(text);
-        return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                          "%s:%d: column %d (%s): expected a finite number",
-                          path, lineno, c + 1, heads[c]);
+        free(names);
+        return st;
       }
       v[(size_t)rows * cols + c] = x;
-      q = end + (c < cols - 1);
+      q = end + !last;
     }
     rows++;
     p = e ? e + 1 : p + strlen(p);
   }
   free(text);
-  if (!v) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s: out of memory", path);
+  if (!v) {
+    free(names);
+    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s: out of memory", path);
+  }
   t->v = v;
   t->rows = rows;
   t->cols = cols;
+  t->names = names;
   return TPJB_SUCCESS;
+}
+
+typedef tpjb__csv table;
+
+static int read_table(const char *path, const char *const *heads, int n_heads,
+                      int optional_from, table *t, tpjb_ctx *ctx) {
+  return csv_parse(path, heads, n_heads, optional_from, 0, t, ctx);
+}
+
+int tpjb__csv_read(const char *path, tpjb__csv *t, tpjb_ctx *ctx) {
+  return csv_parse(path, NULL, 0, 0, 1, t, ctx);
+}
+
+int tpjb__csv_col(const tpjb__csv *t, const char *name) {
+  for (int c = 0; c < t->cols; c++)
+    if (!strcmp(t->names[c], name)) return c;
+  return -1;
+}
+
+double tpjb__csv_value(const tpjb__csv *t, int row, int col) {
+  if (row < 0 || row >= t->rows || col < 0 || col >= t->cols) return NAN;
+  return t->v[(size_t)row * t->cols + col];
+}
+
+void tpjb__csv_free(tpjb__csv *t) {
+  free(t->v);
+  free(t->names);
+  memset(t, 0, sizeof *t);
 }
 
 static void pad_free(tpjb__pad_fields *f) {
@@ -124,7 +177,7 @@ static int read_pad(const char *dir, int n, tpjb__pad_fields *f, int *thd,
   int nx = 0;
   while (nx < t.rows && t.v[(size_t)nx * t.cols + 1] == t.v[1]) nx++;
   if (t.rows == 0 || nx < 2 || t.rows % nx) {
-    free(t.v);
+    tpjb__csv_free(&t);
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "%s: %d rows do not form a theta x z grid (theta "
                       "fastest)",
@@ -144,7 +197,7 @@ static int read_pad(const char *dir, int n, tpjb__pad_fields *f, int *thd,
     f->Tm = malloc(nc * sizeof(double));
   }
   if (!f->theta || !f->z || !f->h || !f->p || (withT && (!f->Tf || !f->Tm))) {
-    free(t.v);
+    tpjb__csv_free(&t);
     return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s: out of memory", path);
   }
   for (int i = 0; i < nx; i++) f->theta[i] = t.v[(size_t)i * t.cols];
@@ -152,7 +205,7 @@ static int read_pad(const char *dir, int n, tpjb__pad_fields *f, int *thd,
   for (size_t k = 0; k < nc; k++) {
     const double *row = t.v + k * t.cols;
     if (row[0] != f->theta[k % nx] || row[1] != f->z[k / nx]) {
-      free(t.v);
+      tpjb__csv_free(&t);
       return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                         "%s:%zu: theta/z out of the grid order", path, k + 2);
     }
@@ -163,7 +216,7 @@ static int read_pad(const char *dir, int n, tpjb__pad_fields *f, int *thd,
       f->Tm[k] = row[5];
     }
   }
-  free(t.v);
+  tpjb__csv_free(&t);
   if (withT) *thd = 1;
   /* cross-film temperature at mid-length (THD only) */
   snprintf(path, sizeof path, "%s/pad%d_crossfilm.csv", dir, n);
@@ -172,7 +225,7 @@ static int read_pad(const char *dir, int n, tpjb__pad_fields *f, int *thd,
     st = read_table(path, xh, 4, 4, &t, ctx);
     if (st) return st;
     if (t.rows == 0 || t.rows % nx) {
-      free(t.v);
+      tpjb__csv_free(&t);
       return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                         "%s: %d rows, expected a multiple of the %d angles of "
                         "pad%d.csv",
@@ -183,12 +236,12 @@ static int read_pad(const char *dir, int n, tpjb__pad_fields *f, int *thd,
     f->xi = malloc(ny * sizeof(double));
     f->Tx = malloc((size_t)t.rows * sizeof(double));
     if (!f->xi || !f->Tx) {
-      free(t.v);
+      tpjb__csv_free(&t);
       return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s: out of memory", path);
     }
     for (int l = 0; l < ny; l++) f->xi[l] = t.v[(size_t)l * 4 + 1];
     for (int r = 0; r < t.rows; r++) f->Tx[r] = t.v[(size_t)r * 4 + 3];
-    free(t.v);
+    tpjb__csv_free(&t);
   }
   return TPJB_SUCCESS;
 }

@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,6 +63,7 @@ char *tpjb_io_rotor_json(const tpjb_io_rotor_results *d, tpjb_ctx *ctx) {
   const int nn = tpjb_rotor_n_nodes(r), ns = p->n_supports;
   json_t *o = json_object();
   json_object_set_new(o, "case", json_string(d->rc->name));
+  json_object_set_new(o, "kind", json_string("rotor"));
   double zcg, It;
   tpjb_rotor_inertia(r, &zcg, &It);
   json_t *ro = json_object();
@@ -86,6 +88,43 @@ char *tpjb_io_rotor_json(const tpjb_io_rotor_results *d, tpjb_ctx *ctx) {
     json_array_append_new(brs, b);
   }
   json_object_set_new(ro, "bearings", brs);
+  /* the geometry as modelled, for the plots (rotor outline) */
+  json_t *secs = json_array();
+  double z0 = 0.0;
+  for (int s = 0; s < p->n_sections; s++) {
+    const tpjb_rotor_section *q = &p->sections[s];
+    json_array_append_new(secs, json_pack("{s:o, s:o, s:o, s:o}", "from_m", num(z0), "to_m",
+                                          num(z0 + q->length), "outer_diameter_m",
+                                          num(q->outer_diameter), "inner_diameter_m",
+                                          num(q->inner_diameter)));
+    z0 += q->length;
+  }
+  json_object_set_new(ro, "sections", secs);
+  json_t *dsc = json_array();
+  for (int k = 0; k < p->n_discs; k++) {
+    const tpjb_rotor_disc *q = &p->discs[k];
+    json_array_append_new(dsc, json_pack("{s:o, s:o, s:o, s:o, s:o}", "z_m", num(q->at), "mass_kg",
+                                         num(q->mass), "Ip_kg_m2", num(q->Ip), "Id_kg_m2",
+                                         num(q->Id), "offset_m", num(q->offset)));
+  }
+  json_object_set_new(ro, "discs", dsc);
+  json_t *adm = json_array();
+  for (int k = 0; k < p->n_added; k++) {
+    const tpjb_rotor_added *q = &p->added[k];
+    json_array_append_new(adm, json_pack("{s:o, s:o, s:o, s:o}", "from_m", num(q->from), "to_m",
+                                         num(q->to), "outer_diameter_m", num(q->outer_diameter),
+                                         "inner_diameter_m", num(q->inner_diameter)));
+  }
+  json_object_set_new(ro, "added_masses", adm);
+  json_t *unb = json_array();
+  for (int k = 0; k < p->n_unbalance; k++) {
+    const tpjb_rotor_unbalance *q = &p->unbalance[k];
+    json_array_append_new(unb, json_pack("{s:o, s:i, s:o, s:o}", "z_m", num(q->at), "node",
+                                         tpjb_rotor_node_at(r, q->at), "amount_kg_m",
+                                         num(q->amount), "phase_deg",
+                                         num(q->phase * 180.0 / TPJB_PI)));
+  }
+  json_object_set_new(ro, "unbalance", unb);
   json_object_set_new(o, "rotor", ro);
   if (d->st) {
     json_t *so = json_object();
@@ -272,6 +311,47 @@ typedef struct {
   FILE *f;
 } text_t;
 
+/* fprintf for the CSV rows, with a non-finite number (a %e, %f or %g
+ * conversion) written as an empty field, never "nan" (output.md). The
+ * conversions used: %d, %s and the floating ones, with flags, width and
+ * precision. */
+static void csv_printf(FILE *f, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+static void csv_printf(FILE *f, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  for (const char *c = fmt; *c; c++) {
+    if (*c != '%') {
+      fputc(*c, f);
+      continue;
+    }
+    if (c[1] == '%') {
+      fputc('%', f);
+      c++;
+      continue;
+    }
+    char spec[32];
+    size_t n = 0;
+    spec[n++] = *c++;
+    while (*c && !strchr("dieEfgGs", *c) && n < sizeof spec - 2) spec[n++] = *c++;
+    if (!*c) break;
+    spec[n++] = *c;
+    spec[n] = '\0';
+    if (*c == 'd' || *c == 'i') {
+      fprintf(f, spec, va_arg(ap, int));
+    } else if (*c == 's') {
+      fprintf(f, spec, va_arg(ap, const char *));
+    } else {
+      double v = va_arg(ap, double);
+      if (isfinite(v)) fprintf(f, spec, v);
+    }
+  }
+  va_end(ap);
+}
+
 static int text_open(text_t *t, tpjb_ctx *ctx) {
   t->s = NULL;
   t->n = 0;
@@ -324,7 +404,7 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
       }
       a += p->sections[s].length;
     }
-    fprintf(t.f, "%d,%.9g,%.9g,%.9g,%.9g\n", i, z, Do,
+    csv_printf(t.f, "%d,%.9g,%.9g,%.9g,%.9g\n", i, z, Do,
             d->u_static ? d->u_static[4 * i] : 0.0, d->u_static ? d->u_static[4 * i + 1] : 0.0);
   }
   if ((st = text_write(&t, dir, "rotor_nodes.csv", ctx))) return st;
@@ -332,7 +412,7 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
     if ((st = text_open(&t, ctx))) return st;
     fprintf(t.f, "bearing,z_m,load_x_N,load_y_N,journal_x_m,journal_y_m\n");
     for (int s = 0; s < ns; s++)
-      fprintf(t.f, "\"%s\",%.9g,%.9g,%.9g,%.9g,%.9g\n", p->supports[s].name, p->supports[s].at,
+      csv_printf(t.f, "\"%s\",%.9g,%.9g,%.9g,%.9g,%.9g\n", p->supports[s].name, p->supports[s].at,
               d->st->load[s][0], d->st->load[s][1], d->st->journal[s][0], d->st->journal[s][1]);
     if ((st = text_write(&t, dir, "static.csv", ctx))) return st;
   }
@@ -342,9 +422,9 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
     for (int k = 0; k < d->map_modes; k++) fprintf(t.f, ",mode%d_rpm", k + 1);
     fprintf(t.f, "\n");
     for (int i = 0; i < d->n_map; i++) {
-      fprintf(t.f, "%.9g", d->map_k[i]);
+      csv_printf(t.f, "%.9g", d->map_k[i]);
       for (int k = 0; k < d->map_modes; k++)
-        fprintf(t.f, ",%.9g", RPM(d->map_crit[(size_t)i * d->map_modes + k]));
+        csv_printf(t.f, ",%.9g", RPM(d->map_crit[(size_t)i * d->map_modes + k]));
       fprintf(t.f, "\n");
     }
     if ((st = text_write(&t, dir, "critical_map.csv", ctx))) return st;
@@ -357,7 +437,7 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
       const tpjb_rotor_modes *m = &d->campbell[i];
       for (int k = 0; k < m->n_modes; k++) {
         const tpjb_rotor_mode *q = &m->modes[k];
-        fprintf(t.f, "%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%s,%.6f,%.9g,%d\n", RPM(m->speed), k + 1,
+        csv_printf(t.f, "%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%s,%.6f,%.9g,%d\n", RPM(m->speed), k + 1,
                 q->natural_frequency, q->damped_frequency, RPM(q->damped_frequency), q->log_dec,
                 q->damping_ratio, tpjb_whirl_name(q->whirl), q->forward_fraction,
                 q->bearing_frequency, q->iterations);
@@ -372,7 +452,7 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
         for (int k = 0; k < d->campbell[i].n_modes; k++)
           for (int j = 0; j < nn; j++) {
             const double *q = d->shapes + (((size_t)i * nm_max + k) * nn + j) * 4;
-            fprintf(t.f, "%.9g,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g\n", RPM(d->campbell[i].speed), k + 1,
+            csv_printf(t.f, "%.9g,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g\n", RPM(d->campbell[i].speed), k + 1,
                     j, tpjb_rotor_node_z(r, j), q[0], q[1], q[2], q[3]);
           }
       if ((st = text_write(&t, dir, "mode_shapes.csv", ctx))) return st;
@@ -384,7 +464,7 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
         for (int s = 0; s < ns; s++) {
           const double *K = d->sync_K + ((size_t)i * ns + s) * 4;
           const double *C = d->sync_C + ((size_t)i * ns + s) * 4;
-          fprintf(t.f, "%.9g,\"%s\",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+          csv_printf(t.f, "%.9g,\"%s\",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
                   RPM(d->campbell[i].speed), p->supports[s].name, K[0], K[1], K[2], K[3], C[0],
                   C[1], C[2], C[3]);
         }
@@ -399,7 +479,7 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
       for (int i = 0; i < d->n_unb; i++) {
         tpjb_orbit ob;
         tpjb_rotor_orbit(d->unb_resp + ((size_t)i * d->n_response + j) * 4, p->direction, &ob);
-        fprintf(t.f, "%.9g,%d,%.9g,%.9g,%.6f,%.9g,%.6f,%.9g,%.9g,%.6f,%s\n", RPM(d->unb_speed[i]),
+        csv_printf(t.f, "%.9g,%d,%.9g,%.9g,%.6f,%.9g,%.6f,%.9g,%.9g,%.6f,%s\n", RPM(d->unb_speed[i]),
                 d->response_node[j], tpjb_rotor_node_z(r, d->response_node[j]), ob.amp_x,
                 ob.phase_x * 180 / TPJB_PI, ob.amp_y, ob.phase_y * 180 / TPJB_PI, ob.major,
                 ob.minor, ob.angle * 180 / TPJB_PI, ob.forward ? "forward" : "backward");

@@ -1097,7 +1097,7 @@ int tpjb_io_rotor_read(const char *source, const char *const *sets, int n_sets,
   }
   ri->out = out;
   st = tpjb__io_case_parse_rotor(bt ? bt : text, len, source, sets, n_sets,
-                                 NULL, c, NULL, ri, ctx);
+                                 NULL, c, &out->output, ri, ctx);
   if (st == 0 && !ri->active)
     st = TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                     "%s:1:1: not a rotor case (it has no rotor section; run "

@@ -7,6 +7,7 @@
  *   DIR/points/pNNNNNN.json one record per point: values, status, exit
  *                           code, error message, results
  *   DIR/sweep.csv, DIR/sweep.json  the table of every recorded point
+ *   DIR/sweep.h5            the same table in HDF5 (output.format: hdf5)
  *   DIR/plots/sweep_*.png|svg      the sweep plots
  *
  * Points: the product of the keys' values, the last key fastest. Chains:
@@ -789,11 +790,19 @@ int tpjb_io_sweep_finish(const tpjb_io_sweep *s, const char *dir,
   t.v = malloc((size_t)s->n_points * ncols * sizeof *t.v);
   t.group = calloc(s->n_points, sizeof *t.group);
   int *ids = calloc(s->n_points, sizeof *ids);
-  if (!t.cols || !t.v || !t.group || !ids) {
+  /* the text and integer columns per recorded row, for sweep.h5 (the
+   * strings are borrowed from the plan and the records) */
+  int h5 = s->out.format == TPJB_FORMAT_HDF5;
+  int *codes = h5 ? calloc(s->n_points, sizeof *codes) : NULL;
+  const char **texts = h5 ? calloc((size_t)s->n_points * (s->n_keys + 2), sizeof *texts)
+                          : NULL;
+  if (!t.cols || !t.v || !t.group || !ids || (h5 && (!codes || !texts))) {
     free(t.cols);
     free(t.v);
     free(t.group);
     free(ids);
+    free(codes);
+    free(texts);
     return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "sweep table: out of memory");
   }
   for (int c = 0; c < N_COLS; c++) snprintf(t.cols[c], 48, "%s", COLS[c]);
@@ -880,14 +889,43 @@ int tpjb_io_sweep_finish(const tpjb_io_sweep *s, const char *dir,
       if (!j) snprintf(t.glabel[g], 96, "all points");
     }
     ids[m] = k;
+    if (h5) {
+      codes[m] = code;
+      for (int i = 0; i < s->n_keys; i++)
+        texts[(size_t)i * s->n_points + m] = s->keys[i].vals[value_index(s, k, i)];
+      texts[(size_t)s->n_keys * s->n_points + m] = status;
+      texts[(size_t)(s->n_keys + 1) * s->n_points + m] = err;
+    }
     m++;
-    json_array_append_new(points, rec);
+    json_array_append_new(points, rec); /* keeps status and err alive */
   }
   t.n_points = m;
   if (!st) {
     char path[1200];
     snprintf(path, sizeof path, "%s/sweep.csv", dir);
     st = tpjb__sbuf_write(&csv, path, ctx);
+  }
+  if (!st && h5) { /* the same columns, in the order of sweep.csv */
+    int nh = 1 + s->n_keys + 3 + ncols;
+    tpjb__table_col *hc = calloc(nh, sizeof *hc);
+    if (!hc) {
+      st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "sweep table: out of memory");
+    } else {
+      int q = 0;
+      hc[q++] = (tpjb__table_col){"index", TPJB__COL_INT, ids, NULL, NULL, 0};
+      for (int i = 0; i < s->n_keys; i++)
+        hc[q++] = (tpjb__table_col){s->keys[i].path, TPJB__COL_TEXT, NULL,
+                                    texts + (size_t)i * s->n_points, NULL, 0};
+      hc[q++] = (tpjb__table_col){"status", TPJB__COL_TEXT, NULL,
+                                  texts + (size_t)s->n_keys * s->n_points, NULL, 0};
+      hc[q++] = (tpjb__table_col){"exit_code", TPJB__COL_INT, codes, NULL, NULL, 0};
+      hc[q++] = (tpjb__table_col){"error", TPJB__COL_TEXT, NULL,
+                                  texts + (size_t)(s->n_keys + 1) * s->n_points, NULL, 0};
+      for (int c = 0; c < ncols; c++)
+        hc[q++] = (tpjb__table_col){t.cols[c], TPJB__COL_REAL, NULL, NULL, t.v + c, ncols};
+      st = tpjb__sweep_write_hdf5(dir, s->base.name, m, hc, q, ctx);
+      free(hc);
+    }
   }
   if (!st) {
     json_t *o = json_object();
@@ -917,5 +955,7 @@ int tpjb_io_sweep_finish(const tpjb_io_sweep *s, const char *dir,
   free(t.group);
   free(t.glabel);
   free(ids);
+  free(codes);
+  free(texts);
   return st;
 }

@@ -29,4 +29,23 @@ void tpjb__sweep_group_label(const tpjb__sweep_table *t, int g, char *buf,
 int tpjb__sweep_plots(const char *dir, const tpjb__sweep_table *t,
                       unsigned formats, tpjb_ctx *ctx);
 
+/* One column of the table as sweep.csv has it, for DIR/sweep.h5. */
+typedef enum { TPJB__COL_INT = 0, TPJB__COL_TEXT, TPJB__COL_REAL } tpjb__col_kind;
+typedef struct {
+  const char *name;
+  tpjb__col_kind kind;
+  const int *i;          /* INT: one per row */
+  const char *const *s;  /* TEXT: one per row (NULL: empty) */
+  const double *v;       /* REAL: v[row * stride]; NAN: no value */
+  int stride;
+} tpjb__table_col;
+
+/* DIR/sweep.h5 (hdf5.c; layout in docs/user/output.md): the case name,
+ * the column names in order, one dataset per column, and for the REAL
+ * columns which rows have a value. Whole or not at all; TPJB_ERR_IO when
+ * built without HDF5. */
+int tpjb__sweep_write_hdf5(const char *dir, const char *case_name,
+                           int n_rows, const tpjb__table_col *cols,
+                           int n_cols, tpjb_ctx *ctx);
+
 #endif

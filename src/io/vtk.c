@@ -18,7 +18,20 @@
  *                          T_C (HD: the supply temperature; THD: journal
  *                          temperature at xi = 0, the layers, the pad-face
  *                          temperature at xi = 1), xi.
- *   DIR/results.pvd        a collection of the pads' files (part = pad - 1). */
+ *   DIR/vtk/padN_body.vtu  TEHD: the finite-element mesh of pad N's body
+ *                          (solid.h) as an unstructured grid of hexahedra,
+ *                          whole length (a half model mirrored), the
+ *                          undeformed pad in its rigid-body position of
+ *                          the solution: node (theta, r, z) of the body at
+ *                          the angle theta_lead + direction theta of the
+ *                          bearing, radius r_face(angle, z) + (r - R_face)
+ *                          with r_face the pad surface of the film
+ *                          thickness (film.h: journal surface + h without
+ *                          deformation). Point data temperature_C and
+ *                          displacement_m (elastic + thermal, in the
+ *                          bearing's X, Y, Z).
+ *   DIR/results.pvd        a collection of the pads' files (films: part =
+ *                          pad - 1; TEHD bodies: part = pads + pad - 1). */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -45,16 +58,22 @@ static void grid_free(grid *g) {
   free(g->xi);
 }
 
-static void put_array(tpjb__sbuf *b, const char *name, const double *v,
-                      size_t n) {
+/* n values (ncomp components per point) of a Float64 point array. */
+static void put_array_n(tpjb__sbuf *b, const char *name, const double *v,
+                        size_t n, int ncomp) {
   tpjb__sbuf_printf(b,
                     "        <DataArray type=\"Float64\" Name=\"%s\" "
-                    "format=\"ascii\">\n",
-                    name);
+                    "NumberOfComponents=\"%d\" format=\"ascii\">\n",
+                    name, ncomp);
   for (size_t k = 0; k < n; k++)
     tpjb__sbuf_printf(b, "%s%.10g", k % 8 ? " " : "          ",
                       isfinite(v[k]) ? v[k] : 0.0);
   tpjb__sbuf_printf(b, "\n        </DataArray>\n");
+}
+
+static void put_array(tpjb__sbuf *b, const char *name, const double *v,
+                      size_t n) {
+  put_array_n(b, name, v, n, 1);
 }
 
 static int pad_grid(const tpjb_case *c, const tpjb_bearing *b,
@@ -120,6 +139,143 @@ static int pad_grid(const tpjb_case *c, const tpjb_bearing *b,
   return TPJB_SUCCESS;
 }
 
+/* ---- TEHD: the pad bodies ------------------------------------------------ */
+
+/* DIR/vtk/padN_body.vtu: the mesh of pad i's body with its nodal
+ * temperature and displacement; *written 0 when the pad has no body
+ * (below TEHD). */
+static int write_body(const char *dir, const tpjb_case *c,
+                      const tpjb_bearing *b, const tpjb_bearing_result *r,
+                      int i, int *written, tpjb_ctx *ctx) {
+  *written = 0;
+  const tpjb_solid *S = tpjb_bearing_pad_solid(b, i);
+  const tpjb_film *f = tpjb_bearing_pad_film(b, i);
+  if (!S || !f) return TPJB_SUCCESS;
+  const tpjb_solid_params *sp = tpjb_solid_params_of(S);
+  const tpjb_film_geometry *g = tpjb_film_geometry_of(f);
+  const double *T = tpjb_solid_node_temperature(S);
+  const double *U = tpjb_solid_node_displacement(S);
+  if (!T || !U)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "vtk: pad %d: the body has no solution",
+                      i + 1);
+  const int nt = sp->n_theta, nr = sp->n_r, nz = sp->n_z, half = sp->half;
+  const int nzf = half ? 2 * nz : nz; /* elements along the whole length */
+  const size_t np = (size_t)(nt + 1) * (nr + 1) * (nzf + 1);
+  const size_t ne = (size_t)nt * nr * nzf;
+  double *pts = malloc(3 * np * sizeof *pts), *tc = malloc(np * sizeof *tc);
+  double *uu = malloc(3 * np * sizeof *uu);
+  if (!pts || !tc || !uu) {
+    free(pts);
+    free(tc);
+    free(uu);
+    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "vtk: out of memory");
+  }
+  const double *q = r->pads[i].q;
+  const double sense = g->direction;
+  for (int jf = 0; jf <= nzf; jf++) {
+    /* a half model (z >= 0) mirrored: z < 0 first */
+    int iz = half ? (jf < nz ? nz - jf : jf - nz) : jf;
+    double sz = half && jf < nz ? -1.0 : 1.0;
+    for (int ir = 0; ir <= nr; ir++)
+      for (int it = 0; it <= nt; it++) {
+        int node = it + (nt + 1) * (ir + (nr + 1) * iz);
+        size_t k = it + (size_t)(nt + 1) * (ir + (size_t)(nr + 1) * jf);
+        double t, rl, zl;
+        tpjb_solid_node_position(S, node, &t, &rl, &zl);
+        double z = sz * zl, th = g->theta_lead + sense * t;
+        double cp = cos(th - g->theta_pivot), snp = sin(th - g->theta_pivot);
+        /* the pad surface without deformation (film.h): journal surface +
+         * h, h = C_p - d_m cos(th - th_m) - dir delta R_piv sin(th - th_p)
+         *   + u cos(th - th_p) - chi z cos(th - th_p) - e(z).(cos, sin) */
+        double r_face = c->bearing.R + g->Cp -
+                        g->preload_offset * cos(th - g->theta_preload) -
+                        sense * q[TPJB_Q_TILT] * g->R_pivot * snp +
+                        q[TPJB_Q_PIVOT] * cp - q[TPJB_Q_PITCH] * z * cp;
+        double rad = r_face + (rl - sp->R_face);
+        pts[3 * k] = rad * cos(th);
+        pts[3 * k + 1] = rad * sin(th);
+        pts[3 * k + 2] = z;
+        tc[k] = K2C(T[node]);
+        /* pad-local (u_x, u_y) at the local angle t: radial and along t;
+         * t runs along dir in the bearing */
+        const double *un = U + 3 * (size_t)node;
+        double ur = un[0] * cos(t) + un[1] * sin(t);
+        double ut = (-un[0] * sin(t) + un[1] * cos(t)) * sense;
+        uu[3 * k] = ur * cos(th) - ut * sin(th);
+        uu[3 * k + 1] = ur * sin(th) + ut * cos(th);
+        uu[3 * k + 2] = sz * un[2];
+      }
+  }
+  tpjb__sbuf s = {0};
+  tpjb__sbuf_printf(&s,
+                    "<?xml version=\"1.0\"?>\n"
+                    "<!-- tpjb %s: body of pad %d, %d x %d x %d hexahedra "
+                    "(theta, r, z); SI units, T in C -->\n"
+                    "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                    "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+                    "  <UnstructuredGrid>\n"
+                    "    <Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n"
+                    "      <PointData Scalars=\"temperature_C\" "
+                    "Vectors=\"displacement_m\">\n",
+                    TPJB_VERSION_STRING, i + 1, nt, nr, nzf, np, ne);
+  put_array(&s, "temperature_C", tc, np);
+  put_array_n(&s, "displacement_m", uu, 3 * np, 3);
+  tpjb__sbuf_printf(&s,
+                    "      </PointData>\n      <Points>\n"
+                    "        <DataArray type=\"Float64\" "
+                    "NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (size_t k = 0; k < np; k++)
+    tpjb__sbuf_printf(&s, "          %.12g %.12g %.12g\n", pts[3 * k],
+                      pts[3 * k + 1], pts[3 * k + 2]);
+  tpjb__sbuf_printf(&s,
+                    "        </DataArray>\n      </Points>\n      <Cells>\n"
+                    "        <DataArray type=\"Int64\" Name=\"connectivity\" "
+                    "format=\"ascii\">\n");
+  /* VTK_HEXAHEDRON: face 0-3 at z, 4-7 above it at the next z, ordered so
+   * that (1 - 0) x (3 - 0) points to +z (positive volume) */
+  const int ccw = sense > 0; /* theta of the body along +angle */
+  const int di[4] = {0, ccw ? 0 : 1, 1, ccw ? 1 : 0};
+  const int dr[4] = {0, ccw ? 1 : 0, 1, ccw ? 0 : 1};
+  for (int jf = 0; jf < nzf; jf++)
+    for (int ir = 0; ir < nr; ir++)
+      for (int it = 0; it < nt; it++) {
+        tpjb__sbuf_printf(&s, "         ");
+        for (int lz = 0; lz < 2; lz++)
+          for (int a = 0; a < 4; a++)
+            tpjb__sbuf_printf(&s, " %zu",
+                              (size_t)(it + di[a]) +
+                                  (size_t)(nt + 1) *
+                                      ((size_t)(ir + dr[a]) +
+                                       (size_t)(nr + 1) * (size_t)(jf + lz)));
+        tpjb__sbuf_printf(&s, "\n");
+      }
+  tpjb__sbuf_printf(&s,
+                    "        </DataArray>\n"
+                    "        <DataArray type=\"Int64\" Name=\"offsets\" "
+                    "format=\"ascii\">\n");
+  for (size_t e = 0; e < ne; e++)
+    tpjb__sbuf_printf(&s, "%s%zu", e % 16 ? " " : e ? "\n          " : "          ",
+                      8 * (e + 1));
+  tpjb__sbuf_printf(&s,
+                    "\n        </DataArray>\n"
+                    "        <DataArray type=\"UInt8\" Name=\"types\" "
+                    "format=\"ascii\">\n");
+  for (size_t e = 0; e < ne; e++)
+    tpjb__sbuf_printf(&s, "%s12", e % 32 ? " " : e ? "\n          " : "          ");
+  tpjb__sbuf_printf(&s,
+                    "\n        </DataArray>\n      </Cells>\n    </Piece>\n"
+                    "  </UnstructuredGrid>\n</VTKFile>\n");
+  free(pts);
+  free(tc);
+  free(uu);
+  char path[1200];
+  snprintf(path, sizeof path, "%s/vtk/pad%d_body.vtu", dir, i + 1);
+  int st = tpjb__sbuf_write(&s, path, ctx);
+  tpjb__sbuf_free(&s);
+  if (!st) *written = 1;
+  return st;
+}
+
 int tpjb_io_write_vtk(const char *dir, const tpjb_case *c,
                       const tpjb_bearing *b, const tpjb_bearing_result *r,
                       tpjb_ctx *ctx) {
@@ -175,6 +331,15 @@ int tpjb_io_write_vtk(const char *dir, const tpjb_case *c,
                       "    <DataSet timestep=\"0\" group=\"film\" part=\"%d\" "
                       "file=\"vtk/pad%d_film.vts\"/>\n",
                       i, i + 1);
+  }
+  for (int i = 0; i < r->n_pads && !st && c->model.level >= TPJB_LEVEL_TEHD; i++) {
+    int written;
+    st = write_body(dir, c, b, r, i, &written, ctx);
+    if (!st && written)
+      tpjb__sbuf_printf(&pvd,
+                        "    <DataSet timestep=\"0\" group=\"pad\" part=\"%d\" "
+                        "file=\"vtk/pad%d_body.vtu\"/>\n",
+                        r->n_pads + i, i + 1);
   }
   tpjb__sbuf_printf(&pvd, "  </Collection>\n</VTKFile>\n");
   if (!st) {

@@ -12,6 +12,18 @@
   post_check.py png-nonblank FILE    a PNG (a screenshot) that is not blank
   post_check.py sweep-rows DIR N     DIR/sweep.csv has N rows, failing rows have
                                      an error and an exit code
+  post_check.py sweep-h5 DIR         DIR/sweep.h5 (h5py) holds every column of
+                                     DIR/sweep.csv with its values
+  post_check.py coeff-plots DIR W H SPEED FREQ
+                                     DIR/plots/coeffs_{K,C}_speed (SPEED=1) and
+                                     coeffs_{K,C}_frequency (FREQ=1): PNG of
+                                     W x H not blank, SVG with drawing; absent
+                                     when 0
+  post_check.py vtk-tehd DIR RADIAL  DIR/vtk/padN_body.vtu read by VTK: the
+                                     FEM mesh (node and element counts,
+                                     positive volumes), temperature and
+                                     displacement against summary.json, the
+                                     deformed face on the film's pad surface
 Exit status 0 when every check passes; each failure prints one line.
 """
 import csv
@@ -153,7 +165,8 @@ def vtk(d):
     pvd = ET.parse(os.path.join(d, "results.pvd")).getroot()
     if pvd.get("type") != "Collection":
         fail("results.pvd: type %s" % pvd.get("type"))
-    sets = pvd.find("Collection").findall("DataSet")
+    sets = [s for s in pvd.find("Collection").findall("DataSet")
+            if s.get("group") == "film"]
     summary = json.load(open(os.path.join(d, "summary.json")))
     if len(sets) != len(summary["pads"]):
         fail("results.pvd: %d data sets, %d pads" % (len(sets), len(summary["pads"])))
@@ -287,6 +300,204 @@ def sweep_rows(d, n):
         fail("sweep.json: %d points" % len(js["points"]))
 
 
+def sweep_h5(d):
+    """Every column of sweep.csv in sweep.h5: names in order, the values."""
+    import h5py  # Debian python3-h5py
+    rows = list(csv.reader(open(os.path.join(d, "sweep.csv"))))
+    head, body = rows[0], rows[1:]
+    with h5py.File(os.path.join(d, "sweep.h5"), "r") as f:
+        names = list(f["columns"].asstr()[:])
+        if names != head:
+            fail("sweep.h5: columns %s, sweep.csv has %s" % (names[:6], head[:6]))
+            return
+        plan = json.load(open(os.path.join(d, "sweep_plan.json")))
+        if f["case"][()].decode() != plan["case"]:
+            fail("sweep.h5: case %r, the plan says %r" % (f["case"][()], plan["case"]))
+        worst = 0.0
+        for c, name in enumerate(head):
+            ds = f["table"][name]
+            if ds.shape != (len(body),):
+                fail("sweep.h5: %s has shape %s, %d rows" % (name, ds.shape, len(body)))
+                continue
+            kind = ds.dtype.kind
+            if kind == "O":  # text: the keys' values, status, error
+                got = list(ds.asstr()[:])
+                want = [r[c] for r in body]
+                if [g.replace("\n", " ") for g in got] != want:
+                    fail("sweep.h5: text column %s differs: %s / %s" % (name, got[:3], want[:3]))
+            elif kind == "i":  # index, exit_code
+                if list(ds[:]) != [int(r[c]) for r in body]:
+                    fail("sweep.h5: integer column %s differs" % name)
+            elif kind == "f":
+                vals, ok = ds[:], f["valid"][name][:]
+                for k, r in enumerate(body):
+                    v = float(vals[k])
+                    if not math.isfinite(v):
+                        fail("sweep.h5: %s[%d] = %r (no NaN in outputs)" % (name, k, v))
+                    t = r[c]
+                    if t == "":
+                        if ok[k] != 0 or v != 0.0:
+                            fail("sweep.h5: %s[%d]: empty in sweep.csv, valid %d value %r"
+                                 % (name, k, ok[k], v))
+                        continue
+                    want = {"true": 1.0, "false": 0.0}.get(t)
+                    want = float(t) if want is None else want
+                    if ok[k] != 1:
+                        fail("sweep.h5: %s[%d]: valid 0, sweep.csv has %s" % (name, k, t))
+                    # sweep.csv has 10 significant digits: |rel| <= 5e-10
+                    err = abs(v - want) / max(abs(want), 1e-300)
+                    worst = max(worst, err if want != 0 else abs(v))
+            else:
+                fail("sweep.h5: %s of type %s" % (name, ds.dtype))
+        if worst > 1e-9:
+            fail("sweep.h5: numbers differ from sweep.csv by %.3g (relative)" % worst)
+        extra = set(f["table"].keys()) - set(head)
+        if extra:
+            fail("sweep.h5: columns not in sweep.csv: %s" % sorted(extra))
+    left = [x for x in os.listdir(d) if ".tmp" in x]
+    if left:
+        fail("temporary files left in %s: %s" % (d, left))
+
+
+def coeff_plots(d, w, h, speed, freq):
+    for name, want in (("coeffs_K_speed", speed), ("coeffs_C_speed", speed),
+                       ("coeffs_K_frequency", freq), ("coeffs_C_frequency", freq)):
+        for ext in ("png", "svg"):
+            p = os.path.join(d, "plots", name + "." + ext)
+            if not want:
+                if os.path.exists(p):
+                    fail("%s: written, but there is nothing to plot" % p)
+                continue
+            if not os.path.isfile(p) or os.path.getsize(p) == 0:
+                fail("missing plot " + p)
+            elif ext == "png":
+                check_png(p, w, h)
+            else:
+                try:
+                    root = ET.parse(p).getroot()
+                except ET.ParseError as e:
+                    fail("%s: not XML: %s" % (p, e))
+                    continue
+                paths = [e for e in root.iter() if e.tag.endswith("path")]
+                if len(paths) < 40:
+                    fail("%s: only %d path elements (blank?)" % (p, len(paths)))
+
+
+def vtk_tehd(d, radial):
+    """The pad bodies of a TEHD folder, read back with VTK (python3-vtk9)."""
+    import vtk as V  # Debian python3-vtk9
+    from vtk.util.numpy_support import vtk_to_numpy
+    summary = json.load(open(os.path.join(d, "summary.json")))
+    case = json.load(open(os.path.join(d, "case.json")))
+    n_pads = len(summary["pads"])
+    sets = ET.parse(os.path.join(d, "results.pvd")).getroot().find("Collection").findall("DataSet")
+    bodies = [s for s in sets if s.get("group") == "pad"]
+    films = [s for s in sets if s.get("group") == "film"]
+    if len(bodies) != n_pads or len(films) != n_pads:
+        fail("results.pvd: %d bodies, %d films for %d pads" % (len(bodies), len(films), n_pads))
+        return
+    nt, nz, nr = case["mesh"]["circumferential"], case["mesh"]["axial"], radial
+    R = case["bearing"]["journal_radius_m"]
+    L = case["bearing"]["length_m"]
+    # the film's thickness includes the pad deformation and the growths:
+    # h = rigid + w_pad - journal growth + housing growth (docs/theory/tehd.md)
+    dg = summary["tehd"]["housing_growth_m"] - summary["tehd"]["journal_growth_m"]
+    for i, ds in enumerate(bodies):
+        pad = summary["pads"][i]
+        f = os.path.join(d, ds.get("file"))
+        rd = V.vtkXMLUnstructuredGridReader()
+        rd.SetFileName(f)
+        rd.Update()
+        g = rd.GetOutput()
+        npts, ncells = g.GetNumberOfPoints(), g.GetNumberOfCells()
+        want_n = (nt + 1) * (nr + 1) * (nz + 1)
+        if npts != want_n or ncells != nt * nr * nz:
+            fail("%s: %d points, %d cells; the mesh has %d nodes, %d elements"
+                 % (f, npts, ncells, want_n, nt * nr * nz))
+            continue
+        types = {g.GetCellType(c) for c in range(ncells)}
+        if types != {V.VTK_HEXAHEDRON}:
+            fail("%s: cell types %s, expected hexahedra" % (f, types))
+        pts = vtk_to_numpy(g.GetPoints().GetData())
+        T = vtk_to_numpy(g.GetPointData().GetArray("temperature_C"))
+        U = vtk_to_numpy(g.GetPointData().GetArray("displacement_m"))
+        if T.shape != (npts,) or U.shape != (npts, 3):
+            fail("%s: temperature %s, displacement %s" % (f, T.shape, U.shape))
+            continue
+        if not (all(math.isfinite(x) for x in T) and all(math.isfinite(x) for x in U.ravel())):
+            fail("%s: non-finite point data" % f)
+        # every hexahedron positively oriented; the body's volume
+        q = V.vtkCellSizeFilter()
+        q.SetInputData(g)
+        q.SetComputeVolume(True)
+        q.Update()
+        vol = vtk_to_numpy(q.GetOutput().GetCellData().GetArray("Volume"))
+        # an annular sector of nt straight-edged columns: sin(d)/d of the
+        # arc; its centre of curvature is within C_p of the bearing centre
+        pp = case["bearing"]["pads"][i]
+        Cp = pp["pad_clearance_m"]
+        Rf, t, dth = R + Cp, pp["thickness_m"], math.radians(pp["arc_deg"]) / nt
+        want_v = nt * math.sin(dth) * t * (Rf + t / 2) * L
+        if vol.min() <= 0 or abs(vol.sum() - want_v) > Cp / (Rf + t / 2) * want_v:
+            fail("%s: volumes min %.3g, total %.6g, arc x thickness x length %.6g"
+                 % (f, vol.min(), vol.sum(), want_v))
+        # node k = it + (nt+1) (ir + (nr+1) jz): the face is ir = 0
+        def node(it, ir, jz):
+            return it + (nt + 1) * (ir + (nr + 1) * jz)
+        Tc, wc, rc = [], [], []
+        for jz in range(nz):
+            for it in range(nt):
+                ids = [node(it + a, 0, jz + b) for a in (0, 1) for b in (0, 1)]
+                Tc.append(sum(T[k] for k in ids) / 4)
+                # radial direction at the cell centre: the mean of the
+                # nodes' directions (the angle midway between the columns)
+                c = [sum(pts[k][x] / math.hypot(pts[k][0], pts[k][1]) for k in ids)
+                     for x in range(2)]
+                er = (c[0] / math.hypot(*c), c[1] / math.hypot(*c))
+                wc.append(sum(U[k][0] * er[0] + U[k][1] * er[1] for k in ids) / 4)
+                rc.append(sum(math.hypot(pts[k][0], pts[k][1]) for k in ids) / 4)
+        # the face temperature at the film cells is the mean of the element
+        # face's nodes (solid.h): its maximum is the summary's T_face_max_C
+        # to the 10 digits of the file (1e-6 K)
+        if abs(max(Tc) - pad["T_face_max_C"]) > 1e-6:
+            fail("%s: face cells' max T %.9g C, summary T_face_max_C %.9g"
+                 % (f, max(Tc), pad["T_face_max_C"]))
+        # the hottest node is on the face, above the hottest cell centre
+        if not (pad["T_face_max_C"] - 1e-6 <= T.max() <= pad["T_face_max_C"] + 5.0):
+            fail("%s: max nodal T %.6g C, T_face_max_C %.6g" % (f, T.max(), pad["T_face_max_C"]))
+        # w of a cell: the outward displacement, mean over the face's nodes
+        de = pad["deformation"]
+        tol = 1e-12 + 1e-8 * max(abs(de["w_max_m"]), abs(de["w_min_m"]))
+        if abs(max(wc) - de["w_max_m"]) > tol or abs(min(wc) - de["w_min_m"]) > tol:
+            fail("%s: face w in [%.9g, %.9g] m, summary [%.9g, %.9g]"
+                 % (f, min(wc), max(wc), de["w_min_m"], de["w_max_m"]))
+        # the deformed face lies on the film's pad surface (xi = 1 of
+        # padN_film.vts): the mean of the face's four corners differs from
+        # its centre by the curvature of the rigid face over one cell, at
+        # most (preload + tilt terms, each <= C_p) 2 C_p dtheta^2 / 8, plus
+        # the TEHD tolerance (1e-6 C_b)
+        fr = V.vtkXMLStructuredGridReader()
+        fr.SetFileName(os.path.join(d, films[i].get("file")))
+        fr.Update()
+        fg = fr.GetOutput()
+        fp = vtk_to_numpy(fg.GetPoints().GetData())
+        ext = fg.GetDimensions()
+        nx, nzr, nk = ext
+        if (nx, nzr) != (nt, nz):
+            fail("%s: film grid %d x %d, body faces %d x %d" % (f, nx, nzr, nt, nz))
+            continue
+        worst = 0.0
+        for jz in range(nz):
+            for it in range(nt):
+                k = it + nx * (jz + nzr * (nk - 1))
+                r_film = math.hypot(fp[k][0], fp[k][1])
+                c = it + nt * jz
+                worst = max(worst, abs(rc[c] + wc[c] + dg - r_film))
+        if worst > Cp * dth ** 2 / 4 + 1e-9:
+            fail("%s: deformed face off the film's pad surface by %.3g m (tolerance %.3g)"
+                 % (f, worst, Cp * dth ** 2 / 4 + 1e-9))
+
+
 def main():
     cmd = sys.argv[1]
     if cmd == "plots":
@@ -301,6 +512,13 @@ def main():
         check_png(sys.argv[2])
     elif cmd == "sweep-rows":
         sweep_rows(sys.argv[2], int(sys.argv[3]))
+    elif cmd == "sweep-h5":
+        sweep_h5(sys.argv[2])
+    elif cmd == "coeff-plots":
+        coeff_plots(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]),
+                    int(sys.argv[5]), int(sys.argv[6]))
+    elif cmd == "vtk-tehd":
+        vtk_tehd(sys.argv[2], int(sys.argv[3]))
     else:
         fail("unknown check " + cmd)
     sys.exit(1 if fails else 0)

@@ -59,5 +59,65 @@ check "grep -q 'rotor.sections\[1\].outer_diameter: must be > 0 m' '$tmp/err'"
 "$tpjb" rotor dtu-two-pad > /dev/null 2> "$tmp/err"
 check "[ $? -eq 2 ]"
 check "grep -q 'not a rotor case' '$tmp/err'"
+# ---- rotor plots: tpjb rotor --plots, then tpjb plot DIR redraws them
+# (every plot the folder's files call for, PNG 900 x 600 and not blank, SVG
+# with drawing; rotor_plot_check.py)
+here=$(cd "$(dirname "$0")" && pwd)
+# ASan builds: leaks of fontconfig/libltdl (PLplot's cairo driver) are not ours
+export LSAN_OPTIONS="suppressions=$here/lsan-post.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+pc="python3 $here/rotor_plot_check.py"
+"$tpjb" rotor rotor-two-disc -o "$tmp/pl" --plots > /dev/null 2> "$tmp/err"
+check "[ $? -eq 0 ]"
+check "$pc plots '$tmp/pl' 900 600 > /dev/null"
+for f in rotor_model campbell critical_map mode_shapes bode_node4 orbit_node4 bode_node0 bode_node12; do
+  check "[ -s '$tmp/pl/plots/$f.png' ] && [ -s '$tmp/pl/plots/$f.svg' ]"
+done
+check "python3 -c \"import json; d = json.load(open('$tmp/pl/summary.json')); assert d['kind'] == 'rotor' and len(d['rotor']['sections']) == 4 and len(d['rotor']['discs']) == 2 and d['rotor']['unbalance'][0]['node'] == 4\""
+check "! grep -qi nan $tmp/pl/*.csv"
+mv "$tmp/pl/plots" "$tmp/plots_before"
+"$tpjb" plot "$tmp/pl" > "$tmp/plot.out" 2> "$tmp/err"
+check "[ $? -eq 0 ]"
+check "grep -q 'rotor plots written to' '$tmp/plot.out'"
+check "$pc plots '$tmp/pl' 900 600 both quick > /dev/null"
+# the same pictures as tpjb rotor --plots drew, byte for byte
+for f in "$tmp/plots_before"/*; do
+  check "cmp -s '$f' '$tmp/pl/plots/${f##*/}'"
+done
+rm -rf "$tmp/pl/plots"
+"$tpjb" plot "$tmp/pl" --png > /dev/null 2>&1
+check "[ $? -eq 0 ]"
+check "$pc plots '$tmp/pl' 900 600 png quick > /dev/null"
+# only some analyses, the case's output section, two pages of mode shapes
+"$tpjb" rotor rotor-two-disc --set 'analysis.run=[campbell]' --set analysis.modes=8 \
+  --set output.plots=true -o "$tmp/pc" > /dev/null 2>&1
+check "[ $? -eq 0 ]"
+check "$pc plots '$tmp/pc' 900 600 > /dev/null"
+check "[ -s '$tmp/pc/plots/mode_shapes_2.png' ] && [ ! -e '$tmp/pc/plots/critical_map.png' ] && [ ! -e '$tmp/pc/plots/bode_node4.png' ]"
+# the paper-000 rotor on its tpjb bearings (HD five pads), clockwise: a
+# short run of every analysis
+"$tpjb" rotor rotor-paper000-w1 --set rotor.rotation=cw \
+  --set 'analysis.speeds={from: 4000 rpm, to: 20000 rpm, count: 9}' \
+  --set 'analysis.unbalance_speeds={from: 4000 rpm, to: 20000 rpm, count: 81}' \
+  --set analysis.coefficient_speeds=9 --set 'analysis.critical_map.count=11' \
+  -o "$tmp/w1" --plots > /dev/null 2> "$tmp/err"
+check "[ $? -eq 0 ]"
+check "$pc plots '$tmp/w1' 900 600 > /dev/null"
+check "[ -s '$tmp/w1/plots/bode_node19.png' ] && [ -s '$tmp/w1/plots/orbit_node3.svg' ]"
+# usage and bad folders: exit 2 with the file and line
+"$tpjb" rotor rotor-two-disc --plots > /dev/null 2> "$tmp/err"
+check "[ $? -eq 2 ]"
+check "grep -q -- '--plots needs -o DIR' '$tmp/err'"
+"$tpjb" plot "$tmp/pl" --report > /dev/null 2> "$tmp/err"
+check "[ $? -eq 2 ]"
+check "grep -q 'rotor results folder' '$tmp/err'"
+sed -i '3s/,forward,/,sideways,/;3s/,backward,/,sideways,/' "$tmp/pl/campbell.csv"
+"$tpjb" plot "$tmp/pl" > /dev/null 2> "$tmp/err"
+check "[ $? -eq 2 ]"
+check "grep -q 'campbell.csv:3: whirl: expected forward, backward or mixed' '$tmp/err'"
+"$tpjb" rotor rotor-two-disc -o "$tmp/pl" > /dev/null 2>&1
+sed -i '5s/^[^,]*,/x,/' "$tmp/pl/unbalance_response.csv"
+"$tpjb" plot "$tmp/pl" > /dev/null 2> "$tmp/err"
+check "[ $? -eq 2 ]"
+check "grep -q 'unbalance_response.csv:5: column 1 (speed_rpm): expected a number' '$tmp/err'"
 echo "test_rotor_cli: $fail failed"
 [ "$fail" -eq 0 ]

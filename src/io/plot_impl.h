@@ -1,0 +1,33 @@
+/* tpjb io: the picture machinery of plot.c (PLplot, cairo PNG and SVG,
+ * 900 x 600, the colour maps, files whole or not at all), shared with the
+ * other plot files (rotor_plot.c). Not public. Only meaningful in a build
+ * with PLplot (TPJB_HAVE_PLPLOT): plot.c defines these functions there. */
+#ifndef TPJB_PLOT_IMPL_H
+#define TPJB_PLOT_IMPL_H
+
+#include <stddef.h>
+
+#include "tpjb/io.h"
+
+/* One picture being drawn: DIR/plots/NAME.EXT, drawn under a temporary
+ * name in the same folder and renamed when complete. */
+typedef struct {
+  char final[1200], tmp[1200];
+  int open; /* PLplot stream open (plinit done) */
+} tpjb__pic;
+
+/* Start DIR/plots/NAME.EXT (ext "png" or "svg"; DIR/plots must exist):
+ * the device, the 900 x 600 page, white background, the colour maps (map
+ * 0: 0 white, 1 black, 2..15 distinct line colours), black text. */
+int tpjb__pic_begin(tpjb__pic *p, const char *dir, const char *name,
+                    const char *ext, tpjb_ctx *ctx);
+/* Finish the picture (plend) and rename it into place; TPJB_ERR_IO when
+ * PLplot wrote nothing. */
+int tpjb__pic_end(tpjb__pic *p, tpjb_ctx *ctx);
+/* TPJB_ERR_IO with the Debian package to install when a cairo driver of
+ * the formats (TPJB_PLOT_*) is missing. */
+int tpjb__plot_check_drivers(unsigned formats, tpjb_ctx *ctx);
+/* Widen [lo, hi] by frac of its width on each side. */
+void tpjb__plot_pad_range(double *lo, double *hi, double frac);
+
+#endif
