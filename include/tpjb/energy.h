@@ -124,6 +124,8 @@ typedef struct {
   double dT_max;        /* max |T_solved - T_old| of this solve, K */
   int gs_sweeps;        /* 3D sweeps */
   long factorizations;  /* since create */
+  long line_sweeps;     /* SLICES line solver: sweeps since create */
+  long line_fallbacks;  /* ... and slices it left to the factorization */
 } tpjb_energy_result;
 
 typedef struct tpjb_energy tpjb_energy;

@@ -43,6 +43,12 @@ struct tpjb__thd {
   double *rw_prev[TPJB_MAX_PADS];
   double growth_journal, growth_housing; /* m */
   double setup_time;
+  /* continuation in speed (THD): the last two converged solutions, their
+   * speeds and loads; a solve at a new speed starts from their linear
+   * extrapolation (thd.md §3.4) */
+  double *Th[2][TPJB_MAX_PADS], Tinh[2][TPJB_MAX_PADS], Tjh[2], sh[2];
+  double lh[2][2];
+  int n_hist;
   int stage2, it2;            /* TEHD: pads coupled since outer iteration it2 */
   double *gV, *gH, *gw, *gb, *gx, *gtmp, *gq; /* GMRES work (thd_create) */
   int gn;
@@ -55,6 +61,8 @@ void tpjb__thd_destroy(tpjb_bearing *b) {
     tpjb_pad_set_props(tpjb_bearing_pad(b, i), NULL);
     tpjb_energy_destroy(&t->E[i]);
     tpjb_free(t->ctx, t->r_prev[i]);
+    tpjb_free(t->ctx, t->Th[0][i]);
+    tpjb_free(t->ctx, t->Th[1][i]);
     tpjb_pad_set_deformation(tpjb_bearing_pad(b, i), NULL);
     tpjb_solid_destroy(&t->S[i]);
     double *arr[] = {t->Tface[i], t->Tnew[i], t->w[i],
@@ -133,8 +141,14 @@ static int thd_create(tpjb_bearing *B) {
     g.keep_factors = c->model.level == TPJB_LEVEL_TEHD; /* pad responses */
     int st = tpjb_energy_create(&g, tpjb__bearing_lubricant(B), ctx, &t->E[i]);
     if (st >= 0) {
-      t->r_prev[i] = tpjb_calloc(ctx, tpjb_energy_size(t->E[i]), sizeof(double));
+      const size_t nl = tpjb_energy_size(t->E[i]);
+      t->r_prev[i] = tpjb_calloc(ctx, nl, sizeof(double));
       if (!t->r_prev[i]) st = TPJB_ERR_NOMEM;
+      if (c->model.level == TPJB_LEVEL_THD) {
+        t->Th[0][i] = tpjb_malloc(ctx, nl * sizeof(double));
+        t->Th[1][i] = tpjb_malloc(ctx, nl * sizeof(double));
+        if (!t->Th[0][i] || !t->Th[1][i]) st = TPJB_ERR_NOMEM;
+      }
     }
     if (st < 0) {
       tpjb__thd_destroy(B);
@@ -565,6 +579,58 @@ static double sample_mid(const tpjb_energy *E, double xf, int face) {
   return s / nj;
 }
 
+/* Continuation in speed (THD only): record a converged solution, and
+ * start a solve at a new speed, at the same load, from the secant
+ * extrapolation of the last two (or keep the last one where the new speed
+ * lies farther than twice their spacing, or the load changed).  Only the
+ * starting point changes: the converged solution is the same to the
+ * iteration's tolerance. */
+static void history_push(struct tpjb__thd *t, const tpjb_operating *op) {
+  const int n = t->n_pads;
+  if (!t->Th[0][0]) return;
+  for (int i = 0; i < n; i++) { /* slot 0 <- 1, slot 1 <- now */
+    double *old = t->Th[0][i];
+    t->Th[0][i] = t->Th[1][i];
+    t->Th[1][i] = old;
+    t->Tinh[0][i] = t->Tinh[1][i];
+    memcpy(t->Th[1][i], tpjb_energy_temperature(t->E[i]),
+           tpjb_energy_size(t->E[i]) * sizeof(double));
+    t->Tinh[1][i] = t->T_in[i];
+  }
+  t->Tjh[0] = t->Tjh[1];
+  t->sh[0] = t->sh[1];
+  memcpy(t->lh[0], t->lh[1], sizeof t->lh[0]);
+  t->Tjh[1] = t->T_journal;
+  t->sh[1] = op->speed;
+  t->lh[1][0] = op->load[0];
+  t->lh[1][1] = op->load[1];
+  if (t->n_hist < 2) t->n_hist++;
+}
+
+static void history_predict(tpjb_bearing *B, struct tpjb__thd *t,
+                            const tpjb_operating *op, double Ts) {
+  if (t->n_hist < 2 || op->speed == t->sh[1]) return;
+  const double ds = t->sh[1] - t->sh[0], f = (op->speed - t->sh[1]) / ds;
+  const double l0 = hypot(t->lh[1][0], t->lh[1][1]);
+  const double dl = hypot(op->load[0] - t->lh[1][0], op->load[1] - t->lh[1][1]);
+  const double dl0 = hypot(t->lh[0][0] - t->lh[1][0], t->lh[0][1] - t->lh[1][1]);
+  if (!(ds != 0.0) || fabs(f) > 2.0 || dl > 1e-9 * l0 || dl0 > 1e-9 * l0)
+    return;
+  for (int i = 0; i < t->n_pads; i++) {
+    double *T = tpjb_energy_temperature_mut(t->E[i]);
+    const size_t nl = tpjb_energy_size(t->E[i]);
+    for (size_t m = 0; m < nl; m++) {
+      double v = t->Th[1][i][m] + f * (t->Th[1][i][m] - t->Th[0][i][m]);
+      T[m] = v > Ts ? v : Ts;
+    }
+    double v = t->Tinh[1][i] + f * (t->Tinh[1][i] - t->Tinh[0][i]);
+    t->T_in[i] = v > Ts ? v : Ts;
+    tpjb_energy_update_props(t->E[i], tpjb_pad_pressure(tpjb_bearing_pad(B, i)));
+  }
+  double v = t->Tjh[1] + f * (t->Tjh[1] - t->Tjh[0]);
+  t->T_journal = v > Ts ? v : Ts;
+}
+
 int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
   const tpjb_case *c = tpjb_bearing_case(B);
   const tpjb_solver_params *sp = &c->solver;
@@ -605,6 +671,8 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
       tpjb_pad_set_deformation(tpjb_bearing_pad(B, i), t->w[i]);
     }
     t->started = 1;
+  } else if (!t->tehd) {
+    history_predict(B, t, &c->operating, Ts);
   }
   if (!adiabatic) t->T_journal = c->operating.T_journal;
   const double rho_s = tpjb_lubricant_density(lub, Ts, NULL);
@@ -711,6 +779,7 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     }
   }
   if (it > sp->thd_max_iter) it = sp->thd_max_iter;
+  if (converged && !t->tehd) history_push(t, &c->operating);
   /* results: the mechanical ones are in res from the last solve */
   const double w = half ? 2.0 : 1.0;
   res->thd_iterations = it;

@@ -45,6 +45,13 @@ struct tpjb_energy {
   klu_symbolic *symbolic;
   klu_numeric **numeric;  /* one per slice, or one reused (one_factor) */
   int one_factor;         /* slices without keep_factors */
+  /* line solver (slices without kept factors, open x; energy.md §4):
+   * per slice the west/east couplings and the Thomas factors of every
+   * column's tridiagonal (across-film) block */
+  int line;
+  double *lw, *le, *tl, *tp, *tu; /* ns each */
+  double *lwk, *lb, *lx;         /* 4 ns each: work, right-hand sides, x */
+  long line_sweeps, line_fallbacks;
   double *dP;             /* nc: conductance of the first layer to the given
                              pad-face temperature (W/K) */
   long factorizations;
@@ -81,7 +88,8 @@ void tpjb_energy_destroy(tpjb_energy **e) {
                     E->Ap,  E->Ai,   E->pos, E->Ax,   E->rhs0,  E->cS,
                     E->cN,  E->dJ,   E->b,   E->Tn,   E->X,     E->rIn,
                     E->rBack, E->XIn, E->XBack, E->qpad, E->Tface,
-                    E->dP};
+                    E->dP,  E->lw,   E->le,  E->tl,   E->tp,    E->tu,
+                    E->lwk, E->lb,   E->lx};
   for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++)
     tpjb_free(E->ctx, arrays[k]);
   tpjb_free(E->ctx, E);
@@ -182,6 +190,7 @@ int tpjb_energy_create(const tpjb_energy_grid *g, const tpjb_lubricant *lub,
   E->dz = g->lz / g->nz;
   E->dxi = 1.0 / ny;
   E->one_factor = g->form == TPJB_ENERGY_SLICES && !g->keep_factors;
+  E->line = E->one_factor && !g->periodic_x && ny > 1;
   const size_t nl = (size_t)E->nc * ny, nfxl = (size_t)E->nfx * ny,
                nfzl = (size_t)E->nfz * ny, nc = (size_t)E->nc;
   const size_t nfx = (size_t)E->nfx, nfz = (size_t)E->nfz, ns = (size_t)E->ns;
@@ -232,6 +241,16 @@ int tpjb_energy_create(const tpjb_energy_grid *g, const tpjb_lubricant *lub,
   ALLOC(b, ns);
   ALLOC(Tn, nl);
   ALLOC(X, nl);
+  if (E->line) {
+    ALLOC(lw, ns);
+    ALLOC(le, ns);
+    ALLOC(tl, ns);
+    ALLOC(tp, ns);
+    ALLOC(tu, ns);
+    ALLOC(lwk, 4 * ns);
+    ALLOC(lb, 4 * ns);
+    ALLOC(lx, 4 * ns);
+  }
   E->numeric = tpjb_calloc(ctx, (size_t)E->nz, sizeof *E->numeric);
   ok = ok && E->numeric;
 #undef ALLOC
@@ -677,6 +696,92 @@ static void solve_slice(tpjb_energy *E, int j) {
   klu_solve(E->symbolic, E->numeric[s], E->ns, 1, E->b, &E->common);
 }
 
+/* Line solver of a slice (energy.md §4.1).  The slice matrix couples
+ * column i (the ny layers across the film, a tridiagonal block) to the
+ * columns i - 1 and i + 1 only, through the upwinded convection along x
+ * and the conduction along x, which is weak against the convection
+ * (Peclet numbers of 1e3 to 1e5).  Alternating block Gauss-Seidel sweeps
+ * with each column solved exactly (Thomas) therefore converge to
+ * round-off in a few sweeps, the backward sweeps carrying the reverse
+ * flow at the leading edge: a few ns operations instead of a sparse
+ * factorization with the band's fill.  The iteration converges for any
+ * M-matrix (regular splitting); where it is slow (it is not expected in
+ * an open pad) the slice falls back to the KLU factorization. */
+static int line_prepare(tpjb_energy *E) {
+  const int nx = E->nx, ny = E->ny;
+  const double *Ax = E->Ax;
+  for (int i = 0; i < nx; i++) {
+    double piv = 1.0;
+    for (int k = 0; k < ny; k++) {
+      const int n = k + ny * i;
+      const int *ps = E->pos + (size_t)n * SLOT_COUNT;
+      double d = Ax[ps[SLOT_SELF]];
+      E->lw[n] = ps[SLOT_W] >= 0 ? Ax[ps[SLOT_W]] : 0.0;
+      E->le[n] = ps[SLOT_E] >= 0 ? Ax[ps[SLOT_E]] : 0.0;
+      E->tu[n] = ps[SLOT_N] >= 0 ? Ax[ps[SLOT_N]] : 0.0;
+      double a = k > 0 ? Ax[ps[SLOT_S]] : 0.0;
+      E->tl[n] = k > 0 ? a / piv : 0.0;
+      piv = d - (k > 0 ? E->tl[n] * E->tu[n - 1] : 0.0);
+      if (!(piv > 0.0) || !isfinite(piv)) return -1; /* not an M-matrix */
+      E->tp[n] = 1.0 / piv;
+    }
+  }
+  return 0;
+}
+
+/* Solve the prepared slice for NR right-hand sides at once, interleaved
+ * (x[n NR + r], b likewise; x holds the first guess): the Thomas
+ * recurrences of the NR systems are independent, so they run side by side
+ * (and vectorize) instead of waiting on each other's latency.  The number
+ * of sweeps, or -1. */
+enum { NR = 4 };
+static int line_solve(tpjb_energy *E, const double *b, double *x) {
+  const int nx = E->nx, ny = E->ny, max_sweeps = 40;
+  double *w = E->lwk, dprev[NR];
+  for (int r = 0; r < NR; r++) dprev[r] = INFINITY;
+  for (int sweep = 0; sweep < max_sweeps; sweep++) {
+    double dmax[NR] = {0}, xmax[NR] = {0};
+    for (int t = 0; t < nx; t++) {
+      const int i = (sweep % 2 == 0) ? t : nx - 1 - t, n0 = ny * i;
+      double y[NR] = {0};
+      for (int k = 0; k < ny; k++) {
+        const int n = n0 + k;
+        const double lw = i > 0 ? E->lw[n] : 0.0, le = i < nx - 1 ? E->le[n] : 0.0;
+        const double *xw = x + (size_t)(i > 0 ? n - ny : n) * NR;
+        const double *xe = x + (size_t)(i < nx - 1 ? n + ny : n) * NR;
+        for (int r = 0; r < NR; r++) {
+          y[r] = b[(size_t)n * NR + r] - lw * xw[r] - le * xe[r] - E->tl[n] * y[r];
+          w[(size_t)n * NR + r] = y[r];
+        }
+      }
+      double xn[NR] = {0};
+      for (int k = ny - 1; k >= 0; k--) {
+        const int n = n0 + k;
+        double *xc = x + (size_t)n * NR;
+        for (int r = 0; r < NR; r++) {
+          double v = (w[(size_t)n * NR + r] - E->tu[n] * xn[r]) * E->tp[n];
+          const double d = fabs(v - xc[r]), a = fabs(v);
+          dmax[r] = d > dmax[r] ? d : dmax[r];
+          xmax[r] = a > xmax[r] ? a : xmax[r];
+          xc[r] = v;
+          xn[r] = v;
+        }
+      }
+    }
+    E->line_sweeps++;
+    int done = 1;
+    for (int r = 0; r < NR; r++) {
+      if (!isfinite(dmax[r])) return -1;
+      /* converged to round-off, or stagnating there */
+      done &= dmax[r] <= 1e-15 * xmax[r] ||
+              (dmax[r] <= 1e-12 * xmax[r] && dmax[r] >= 0.5 * dprev[r]);
+      dprev[r] = dmax[r];
+    }
+    if (done) return sweep + 1;
+  }
+  return -1;
+}
+
 /* Block Gauss-Seidel over the factorized slices for the right-hand side
  * weights w, into field F (start: its current values). */
 static int sweeps(tpjb_energy *E, const double w[4], double *F, double tol,
@@ -741,6 +846,27 @@ int tpjb_energy_solve(tpjb_energy *E, const tpjb_energy_flow *F,
     double *fs[4] = {E->Tn, E->XIn, E->XBack, E->X};
     for (int j = 0; j < nz; j++) {
       assemble_slice(E, j, F, bc, &src);
+      int direct = !E->line || line_prepare(E) != 0;
+      if (!direct) { /* the four systems side by side */
+        const size_t off = (size_t)j * ns;
+        double *B4 = E->lb, *X4 = E->lx;
+        for (int q = 0; q < ns; q++) {
+          const size_t m = off + (size_t)q;
+          B4[q * NR + 0] = wb[0] * E->rhs0[m] + wb[1] * E->rIn[m] +
+                           wb[2] * E->rBack[m] + wb[3] * E->dJ[m];
+          B4[q * NR + 1] = E->rIn[m];
+          B4[q * NR + 2] = E->rBack[m];
+          B4[q * NR + 3] = E->dJ[m];
+          for (int r = 0; r < NR; r++) X4[q * NR + r] = fs[r][m];
+        }
+        if (line_solve(E, B4, X4) >= 0) {
+          for (int q = 0; q < ns; q++)
+            for (int r = 0; r < NR; r++) fs[r][off + (size_t)q] = X4[q * NR + r];
+          continue;
+        }
+        E->line_fallbacks++; /* slow to converge: factorize */
+        direct = 1;
+      }
       if ((st = factor_slice(E, j, ctx))) return st;
       for (int r = 0; r < 4; r++) {
         slice_rhs(E, j, ws[r], fs[r]);
@@ -812,6 +938,8 @@ int tpjb_energy_solve(tpjb_energy *E, const tpjb_energy_flow *F,
     res->mass_trail = E->g.periodic_x ? mi : mt;
   }
   res->factorizations = E->factorizations;
+  res->line_sweeps = E->line_sweeps;
+  res->line_fallbacks = E->line_fallbacks;
   return TPJB_SUCCESS;
 }
 

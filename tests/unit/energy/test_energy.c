@@ -293,6 +293,89 @@ static void test_responses(void) {
   tpjb_lubricant_destroy(&l);
 }
 
+/* 6. The line solver of the slices (alternating column Gauss-Seidel,
+ * energy.md §4.1) against the KLU factorization of the same slices
+ * (keep_factors selects it): the same temperatures to round-off of the
+ * iteration (1e-9 K of a 300 K field), the same heat balance and
+ * responses, with reverse flow at the inlet, a given pad-face temperature,
+ * and at a slow surface speed whose conduction along x is 100 times
+ * stronger against the convection than in a bearing. */
+static void line_vs_direct(double U, double Tpad, int *sweeps) {
+  const double rho = 850.0;
+  const int nx = 40, nz = 3, ny = 12;
+  tpjb_lubricant *l = oil(0.03);
+  tpjb_energy_grid g = {nx, nz, ny, 0.06, 0.04, 0, 0, TPJB_ENERGY_SLICES, 0};
+  tpjb_energy *E[2] = {NULL, NULL};
+  CHECK_STATUS(tpjb_energy_create(&g, l, ctx, &E[0]), 0);
+  g.keep_factors = 1;
+  CHECK_STATUS(tpjb_energy_create(&g, l, ctx, &E[1]), 0);
+  flow_arrays f;
+  slider(&f, nx, nz, 3.0e-4, 1e-4, U, rho);
+  tpjb_energy_flow fl = flow_of(&f);
+  tpjb_energy_bc bc;
+  tpjb_energy_bc_default(&bc);
+  bc.U = U;
+  bc.T_inlet = 313.15;
+  bc.T_back = 318.15;
+  bc.T_side = 313.15;
+  bc.T_journal = 323.15;
+  bc.T_pad = Tpad;
+  tpjb_energy_result r[2];
+  for (int a = 0; a < 2; a++) {
+    CHECK_STATUS(tpjb_energy_solve(E[a], &fl, &bc, &r[a], ctx), 0);
+    CHECK_STATUS(tpjb_energy_commit(E[a], &fl, &bc, &r[a]), 0);
+  }
+  const double *T0 = tpjb_energy_temperature(E[0]);
+  const double *T1 = tpjb_energy_temperature(E[1]);
+  double d = 0.0;
+  for (int m = 0; m < nx * nz * ny; m++) d = fmax(d, fabs(T0[m] - T1[m]));
+  printf("line solver at U = %g m/s: %ld sweeps for %d slices, max |dT| "
+         "%.2e K against KLU\n", U, r[0].line_sweeps, nz, d);
+  CHECK(r[0].line_sweeps >= nz && r[0].line_fallbacks == 0);
+  CHECK(r[1].line_sweeps == 0);
+  CHECK(d < 1e-9);
+  /* conservation to round-off of the heat that crosses the film (at the
+   * slow speed the journal's conduction, not the dissipation, dominates) */
+  double flux = r[0].dissipation + fabs(r[0].heat_journal) +
+                fabs(r[0].heat_pad) + fabs(r[0].heat_convected);
+  CHECK_CLOSE(r[0].closure, 0.0, 0, 1e-11 * flux);
+  CHECK_CLOSE(r[0].heat_journal, r[1].heat_journal, 1e-9, 1e-12);
+  CHECK_CLOSE(r[0].heat_pad, r[1].heat_pad, 1e-9, 1e-12);
+  CHECK_CLOSE(r[0].T_trail, r[1].T_trail, 1e-12, 0);
+  CHECK_CLOSE(r[0].dT_trail_dT_inlet, r[1].dT_trail_dT_inlet, 1e-9, 1e-12);
+  CHECK_CLOSE(r[0].dheat_journal_dTj, r[1].dheat_journal_dTj, 1e-9, 1e-12);
+  *sweeps = (int)r[0].line_sweeps;
+  flow_free(&f);
+  tpjb_energy_destroy(&E[0]);
+  tpjb_energy_destroy(&E[1]);
+  tpjb_lubricant_destroy(&l);
+}
+
+static void test_line_solver(void) {
+  int s_fast = 0, s_slow = 0, s_pad = 0; /* (printed) */
+  line_vs_direct(30.0, NAN, &s_fast);
+  line_vs_direct(0.3, NAN, &s_slow);
+  line_vs_direct(30.0, 318.15, &s_pad);
+  /* a 360 deg film (periodic x) keeps the factorization */
+  tpjb_lubricant *l = oil(0.03);
+  tpjb_energy_grid g = {16, 2, 8, 0.06, 0.04, 1, 0, TPJB_ENERGY_SLICES, 0};
+  tpjb_energy *E = NULL;
+  CHECK_STATUS(tpjb_energy_create(&g, l, ctx, &E), 0);
+  flow_arrays f;
+  slider(&f, 16, 2, 1e-4, 1e-4, 30.0, 850.0);
+  tpjb_energy_flow fl = flow_of(&f);
+  tpjb_energy_bc bc;
+  tpjb_energy_bc_default(&bc);
+  bc.U = 30.0;
+  bc.T_inlet = bc.T_back = bc.T_side = bc.T_journal = 313.15;
+  tpjb_energy_result res;
+  CHECK_STATUS(tpjb_energy_solve(E, &fl, &bc, &res, ctx), 0);
+  CHECK(res.line_sweeps == 0 && res.factorizations >= 2);
+  flow_free(&f);
+  tpjb_energy_destroy(&E);
+  tpjb_lubricant_destroy(&l);
+}
+
 int main(void) {
   if (tpjb_ctx_create(NULL, &ctx)) return 1;
   test_uniform_props();
@@ -300,6 +383,7 @@ int main(void) {
   test_adiabatic();
   test_bounded();
   test_responses();
+  test_line_solver();
   tpjb_ctx_destroy(&ctx);
   return test_report("test_energy");
 }
