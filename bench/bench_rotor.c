@@ -55,6 +55,11 @@ int main(int argc, char **argv) {
   for (int s = 0; s < rc->rotor.n_supports; s++)
     if (thd && rc->rotor.supports[s].kind == TPJB_SUPPORT_BEARING)
       rc->rotor.supports[s].bearing.model.level = TPJB_LEVEL_THD;
+  if (getenv("BENCH_MESH"))
+    for (int s = 0; s < rc->rotor.n_supports; s++) {
+      tpjb_mesh_params *m = &rc->rotor.supports[s].bearing.mesh;
+      sscanf(getenv("BENCH_MESH"), "%d,%d,%d", &m->nx, &m->nz, &m->ny);
+    }
   double lo = a->speeds[0], hi = a->speeds[a->n_speeds - 1];
   double *t = malloc(sizeof(double) * (size_t)reps);
   long iters = 0, facts = 0;
@@ -83,6 +88,13 @@ int main(int argc, char **argv) {
         double W = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
         if (tpjb_rotor_set_speed(r, W, ctx)) return fail(ctx);
         facts += bearing_factorizations(r);
+        if (getenv("BENCH_VERBOSE")) {
+          const tpjb_bearing_result *b0 = tpjb_rotor_bearing_result(r, 0);
+          const tpjb_dyncoef_full *c0 = tpjb_rotor_bearing_full(r, 0);
+          fprintf(stderr, "W %g thd_it %d fact %ld efact %ld coef_fact %ld t %g\n", W*30/3.14159265, b0->thd_iterations, b0->factorizations, b0->energy_factorizations, c0->factorizations, tpjb_wall_time()-t0);
+          for (int q = 0; q < b0->thd_iterations && q < 64; q++) fprintf(stderr, " %.2e", b0->thd_history[q]);
+          fprintf(stderr, "\n");
+        }
         if (tpjb_rotor_modes_compute(r, &ep, md, NULL, ctx)) return fail(ctx);
         iters += md->eig_solves;
       }
