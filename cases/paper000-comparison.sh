@@ -4,8 +4,10 @@
 #   clearance_vs_speed.csv  average radial clearance change of the five pads
 #                           (TEHD) against speed, 8000 to 20000 rpm (fig. 13)
 #   midplane_8000rpm.csv    film thickness, pressure and temperature along
-#                           the pads at mid-length, 8000 rpm, for HD, THD
-#                           and TEHD (figs. 14-16)
+#                           the pads at mid-length, 8000 rpm, for HD (at the
+#                           supply temperature, and hd_eff at the effective
+#                           film temperature of the TEHD solution), THD and
+#                           TEHD (figs. 14-16)
 # usage: bash cases/paper000-comparison.sh [OUTDIR] (default paper000-out);
 # needs build/tpjb (bash scripts/demo builds it).
 set -euo pipefail
@@ -32,11 +34,16 @@ mv "$tmp/clearance.csv" "$out/clearance_vs_speed.csv"
 for level in hd thd tehd; do
   "$tpjb" run florence-five-pad-tehd --set model.level=$level -o "$tmp/$level" > /dev/null
 done
+# HD at the effective film temperature of the TEHD solution (the
+# isothermal design reference; plain HD uses the supply temperature)
+teff=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["effective_temperature_C"])' "$tmp/tehd/summary.json")
+"$tpjb" run florence-five-pad-tehd --set model.level=hd \
+  --set operating.supply.temperature="$teff degC" -o "$tmp/hd_eff" > /dev/null
 python3 - "$tmp" "$out/midplane_8000rpm.csv" <<'PY'
 import csv, json, os, sys
 tmp, dest = sys.argv[1], sys.argv[2]
 rows = {}
-for level in ("hd", "thd", "tehd"):
+for level in ("hd", "hd_eff", "thd", "tehd"):
     d = json.load(open(f"{tmp}/{level}/summary.json"))
     for p in range(1, len(d["pads"]) + 1):
         data = list(csv.DictReader(open(f"{tmp}/{level}/pad{p}.csv")))
@@ -50,7 +57,7 @@ for level in ("hd", "thd", "tehd"):
             e[f"p_{level}_Pa"] = float(r["p_Pa"])
             e[f"T_{level}_C"] = float(r.get("T_mean_C", d["supply_temperature_C"]))
 cols = [f"{q}_{l}_{u}" for q, u in (("h", "m"), ("p", "Pa"), ("T", "C"))
-        for l in ("hd", "thd", "tehd")]
+        for l in ("hd", "hd_eff", "thd", "tehd")]
 with open(dest + ".tmp", "w") as f:
     f.write("pad,theta_deg," + ",".join(cols) + "\n")
     for (p, th) in sorted(rows):

@@ -281,6 +281,8 @@ typedef struct {
   double T_supply;        /* K, at this speed */
   double dissipation, heat_oil, heat_journal, heat_pad, heat_closure; /* W */
   double mu_effective;    /* Pa s, viscosity at the mean outlet temperature */
+  double T_effective;     /* K, that mean outlet temperature (mixed-mean of
+                             all trailing-edge outflows) */
   long energy_factorizations;
   /* TEHD */
   double growth_journal;  /* m, radial growth of the journal (thermal +

@@ -40,7 +40,7 @@ struct tpjb__thd {
   double *Tface[TPJB_MAX_PADS], *Tnew[TPJB_MAX_PADS];
   double *w[TPJB_MAX_PADS], *wnew[TPJB_MAX_PADS], *pc[TPJB_MAX_PADS];
   double omega_w;
-  double *rw_prev[TPJB_MAX_PADS];
+  double *rw_prev[TPJB_MAX_PADS], *rf_prev[TPJB_MAX_PADS];
   double growth_journal, growth_housing; /* m */
   double setup_time;
   /* continuation in speed (THD): the last two converged solutions, their
@@ -66,7 +66,7 @@ void tpjb__thd_destroy(tpjb_bearing *b) {
     tpjb_pad_set_deformation(tpjb_bearing_pad(b, i), NULL);
     tpjb_solid_destroy(&t->S[i]);
     double *arr[] = {t->Tface[i], t->Tnew[i], t->w[i],
-                     t->wnew[i], t->pc[i], t->rw_prev[i]};
+                     t->wnew[i], t->pc[i], t->rw_prev[i], t->rf_prev[i]};
     for (size_t k = 0; k < sizeof arr / sizeof *arr; k++) tpjb_free(t->ctx, arr[k]);
   }
   double *g[] = {t->gV, t->gH, t->gw, t->gb, t->gx, t->gtmp, t->gq};
@@ -204,8 +204,9 @@ static int thd_create(tpjb_bearing *B) {
         t->wnew[i] = tpjb_calloc(ctx, nc, sizeof(double));
         t->pc[i] = tpjb_calloc(ctx, nc, sizeof(double));
         t->rw_prev[i] = tpjb_calloc(ctx, nc, sizeof(double));
+        t->rf_prev[i] = tpjb_calloc(ctx, nc, sizeof(double));
         if (!t->Tface[i] || !t->Tnew[i] || !t->w[i] ||
-            !t->wnew[i] || !t->pc[i] || !t->rw_prev[i])
+            !t->wnew[i] || !t->pc[i] || !t->rw_prev[i] || !t->rf_prev[i])
           st = TPJB_ERR_NOMEM;
       }
       if (st < 0) {
@@ -343,17 +344,21 @@ static void growths(const tpjb_case *c, struct tpjb__thd *t, double Ts) {
   t->growth_housing = gh;
 }
 
-/* Aitken factor of a vector iteration x <- x + omega r over all pads. */
-static double aitken(double **r_prev, double *const *xnew, double *const *x,
-                     const size_t *nl, int n, int it, double omega_prev,
-                     double first) {
-  double num = 0.0, den = 0.0;
+/* The sums of Aitken's factor over all pads, weight s^2: num = sum
+ * r_prev (r - r_prev), den = sum (r - r_prev)^2 with r = xnew - x. */
+static void aitken_sums(double **r_prev, double *const *xnew, double *const *x,
+                        const size_t *nl, int n, double s, double *num,
+                        double *den) {
   for (int i = 0; i < n; i++)
     for (size_t m = 0; m < nl[i]; m++) {
       double r = xnew[i][m] - x[i][m], d = r - r_prev[i][m];
-      num += r_prev[i][m] * d;
-      den += d * d;
+      *num += s * s * r_prev[i][m] * d;
+      *den += s * s * d * d;
     }
+}
+
+static double aitken_factor(double num, double den, int it, double omega_prev,
+                            double first) {
   double om = first;
   if (it > 1 && den > 0.0) {
     om = -omega_prev * num / den;
@@ -361,6 +366,15 @@ static double aitken(double **r_prev, double *const *xnew, double *const *x,
     if (om > 2.0) om = 2.0;
   }
   return om;
+}
+
+/* Aitken factor of a vector iteration x <- x + omega r over all pads. */
+static double aitken(double **r_prev, double *const *xnew, double *const *x,
+                     const size_t *nl, int n, int it, double omega_prev,
+                     double first) {
+  double num = 0.0, den = 0.0;
+  aitken_sums(r_prev, xnew, x, nl, n, 1.0, &num, &den);
+  return aitken_factor(num, den, it, omega_prev, first);
 }
 
 /* x <- x + omega (xnew - x) over all pads, keeping the residual for the
@@ -384,7 +398,8 @@ static double aitken_apply(double **r_prev, double *const *xnew, double **x,
  * (relaxed). Returns the largest changes of face temperature (K) and of
  * the film thickness (m). */
 static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
-                     double h_min, double *dTf, double *dw, tpjb_ctx *ctx) {
+                     double h_min, double rise, double *dTf, double *dw,
+                     tpjb_ctx *ctx) {
   const tpjb_case *c = tpjb_bearing_case(B);
   const int n = t->n_pads;
   size_t nl[TPJB_MAX_PADS];
@@ -414,13 +429,6 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
     st = tpjb_solid_thermal(t->S[i], t->gq, Ts, t->Tnew[i], ctx);
     if (st < 0) return st;
   }
-  *dTf = 0.0;
-  for (int i = 0; i < n; i++)
-    for (size_t m = 0; m < nl[i]; m++) {
-      double r = t->Tnew[i][m] - t->Tface[i][m];
-      if (fabs(r) > *dTf) *dTf = fabs(r);
-      t->Tface[i][m] = t->Tnew[i][m];
-    }
   growths(c, t, Ts);
   const double dg = t->growth_housing - t->growth_journal;
   for (int i = 0; i < n; i++) {
@@ -430,7 +438,27 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
     if (st < 0) return st;
     for (size_t m = 0; m < nl[i]; m++) t->wnew[i][m] += dg;
   }
-  double om = aitken(t->rw_prev, t->wnew, t->w, nl, n, it, t->omega_w, 1.0);
+  /* one Aitken factor for the coupled state (film temperatures, pad face
+   * temperatures, film thickness added): separate factors for the three
+   * parts of one coupled iteration cycle against each other where the
+   * coupling is strong (the five-pad case at 16000-18000 rpm). The added
+   * thickness is weighted so that a change of the whole clearance counts
+   * as much as one of the whole temperature rise. */
+  double *Tn[TPJB_MAX_PADS], *T[TPJB_MAX_PADS];
+  size_t nlf[TPJB_MAX_PADS];
+  for (int i = 0; i < n; i++) {
+    Tn[i] = (double *)tpjb_energy_solved(t->E[i]);
+    T[i] = tpjb_energy_temperature_mut(t->E[i]);
+    nlf[i] = tpjb_energy_size(t->E[i]);
+  }
+  const tpjb_pad_params *p0 = &c->bearing.pads[0];
+  const double Cb = p0->Cp * (1.0 - p0->preload);
+  const double sw = (rise > 1.0 ? rise : 1.0) / Cb;
+  double num = 0.0, den = 0.0;
+  aitken_sums(t->r_prev, Tn, T, nlf, n, 1.0, &num, &den);
+  aitken_sums(t->rf_prev, t->Tnew, t->Tface, nl, n, 1.0, &num, &den);
+  aitken_sums(t->rw_prev, t->wnew, t->w, nl, n, sw, &num, &den);
+  double om = aitken_factor(num, den, it, t->omega_w, 1.0);
   t->omega_w = om;
   { /* a step may close at most half of the thinnest film */
     double rmax = 0.0;
@@ -441,6 +469,9 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
       }
     if (rmax * om > 0.5 * h_min && rmax > 0.0) om = 0.5 * h_min / rmax;
   }
+  t->omega = om;
+  aitken_apply(t->r_prev, Tn, T, nlf, n, om);
+  *dTf = aitken_apply(t->rf_prev, t->Tnew, t->Tface, nl, n, om);
   *dw = aitken_apply(t->rw_prev, t->wnew, t->w, nl, n, om);
   for (int i = 0; i < n; i++)
     tpjb_pad_set_deformation(tpjb_bearing_pad(B, i), t->w[i]);
@@ -667,6 +698,7 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
         t->Tface[i][m] = Ts;
         t->w[i][m] = 0.0;
         t->rw_prev[i][m] = 0.0;
+        t->rf_prev[i][m] = 0.0;
       }
       tpjb_pad_set_deformation(tpjb_bearing_pad(B, i), t->w[i]);
     }
@@ -735,8 +767,10 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
         T[i] = tpjb_energy_temperature_mut(t->E[i]);
         nl[i] = tpjb_energy_size(t->E[i]);
       }
-      t->omega = aitken(t->r_prev, Tn, T, nl, n, it, t->omega, sp->thd_relax);
-      aitken_apply(t->r_prev, Tn, T, nl, n, t->omega);
+      if (!(t->tehd && t->stage2)) { /* stage 2: jointly, tehd_step */
+        t->omega = aitken(t->r_prev, Tn, T, nl, n, it, t->omega, sp->thd_relax);
+        aitken_apply(t->r_prev, Tn, T, nl, n, t->omega);
+      }
     }
     /* TEHD in two stages: first the THD film with adiabatic pads until its
      * temperatures are within 1 % of its rise (a cold film dissipates far
@@ -750,13 +784,14 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
         for (int m = 0; m < g->nx * g->nz; m++) {
           t->Tface[i][m] = tpjb_energy_pad_face(t->E[i], m);
           t->rw_prev[i][m] = 0.0;
+          t->rf_prev[i][m] = 0.0;
         }
       }
       w_ok = 0;
       dT = INFINITY;
     } else if (t->tehd && t->stage2) {
       double dTf = 0.0, dw = 0.0;
-      st = tehd_step(B, t, it - t->it2, Ts, res->h_min, &dTf, &dw, ctx);
+      st = tehd_step(B, t, it - t->it2, Ts, res->h_min, rise, &dTf, &dw, ctx);
       if (st < 0) break;
       if (dTf > dT) dT = dTf;
       const tpjb_pad_params *p0 = &c->bearing.pads[0];
@@ -864,8 +899,9 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     res->hot_clearance = Cb + (n ? wpiv / n : 0.0);
     res->solid_setup_time = t->setup_time;
   }
-  res->mu_effective = tpjb_lubricant_viscosity(
-      lub, mout > 0 ? hout / mout : Ts, 0.0, NULL, NULL);
+  res->T_effective = mout > 0 ? hout / mout : Ts;
+  res->mu_effective = tpjb_lubricant_viscosity(lub, res->T_effective, 0.0,
+                                               NULL, NULL);
   res->energy_factorizations -= ef0;
   res->factorizations = mech_fact + res->energy_factorizations;
   res->reynolds_solves = mech_solves;

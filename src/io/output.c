@@ -152,6 +152,7 @@ char *tpjb_io_summary_json(const tpjb_case *c, const tpjb_bearing_result *r,
                         heat_json(r->dissipation, r->heat_oil, r->heat_journal,
                                   r->heat_pad, r->heat_closure));
     json_object_set_new(o, "effective_viscosity_Pa_s", num(r->mu_effective));
+    json_object_set_new(o, "effective_temperature_C", num(K2C(r->T_effective)));
     if (c->model.level >= TPJB_LEVEL_TEHD) {
       json_t *te = json_object();
       json_object_set_new(te, "clearance_change_m", num(r->clearance_change));

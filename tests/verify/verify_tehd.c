@@ -53,15 +53,19 @@ static void test_reduction(const tpjb_bearing_result *full) {
 }
 
 /* 4. Paper 000's trends: the hot clearance falls as speed rises (fig. 13);
- * TEHD gives a lower h_min than HD on the loaded pad (fig. 14). The
- * higher p_max of fig. 15 is not asserted: without the journal's thermal
- * growth (off, docs/theory/tehd.md §4) TEHD's p_max here is 2.6 % below
- * HD's (whose viscosity is the supply one). */
+ * TEHD gives a lower h_min and a higher p_max than HD on the loaded pad
+ * (figs. 14-15). The HD reference is the isothermal analysis at the
+ * effective film temperature (the mixed-mean outlet temperature of the
+ * TEHD solution, res.T_effective): the classical isothermal design
+ * calculation. HD at the supply temperature (tpjb's default HD) has a
+ * viscosity four times the hot film's; on this preloaded bearing every pad
+ * then carries a large preload pressure and its p_max is as high as
+ * TEHD's (printed, not asserted); its h_min is still higher. */
 static void test_trends(const tpjb_bearing_result *te8) {
   tpjb_case c;
   const char *s20[] = {"operating.speed=20000 rpm"};
   load(&c, "florence-five-pad-tehd", s20, 1);
-  tpjb_bearing_result te20, hd;
+  tpjb_bearing_result te20, hd, hde;
   CHECK_STATUS(solve(&c, &te20), 0);
   printf("clearance change %.4g um at 8000 rpm, %.4g um at 20000 rpm\n",
          1e6 * te8->clearance_change, 1e6 * te20.clearance_change);
@@ -70,11 +74,22 @@ static void test_trends(const tpjb_bearing_result *te8) {
   const char *shd[] = {"model.level=hd"};
   load(&c, "florence-five-pad-tehd", shd, 1);
   CHECK_STATUS(solve(&c, &hd), 0);
-  printf("HD vs TEHD at 8000 rpm: h_min %.4g / %.4g um, p_max %.4g / %.4g "
-         "MPa\n", 1e6 * hd.h_min, 1e6 * te8->h_min, 1e-6 * hd.p_max,
+  char teff[96];
+  snprintf(teff, sizeof teff, "operating.supply.temperature=%.6f K",
+           te8->T_effective);
+  const char *shde[] = {"model.level=hd", teff};
+  load(&c, "florence-five-pad-tehd", shde, 2);
+  CHECK_STATUS(solve(&c, &hde), 0);
+  printf("HD (supply %.1f C / effective %.1f C) vs TEHD at 8000 rpm: h_min "
+         "%.4g / %.4g / %.4g um, p_max %.4g / %.4g / %.4g MPa\n",
+         te8->T_supply - 273.15, te8->T_effective - 273.15, 1e6 * hd.h_min,
+         1e6 * hde.h_min, 1e6 * te8->h_min, 1e-6 * hd.p_max, 1e-6 * hde.p_max,
          1e-6 * te8->p_max);
   CHECK(te8->h_min < hd.h_min);
   CHECK(te8->pads[0].h_min < hd.pads[0].h_min);
+  CHECK(te8->pads[0].h_min < hde.pads[0].h_min);
+  CHECK(te8->pads[0].p_max > hde.pads[0].p_max);
+  CHECK(te8->p_max > hde.p_max);
 }
 
 int main(void) {
