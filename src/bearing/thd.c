@@ -40,9 +40,15 @@ struct tpjb__thd {
   double *Tface[TPJB_MAX_PADS], *Tnew[TPJB_MAX_PADS];
   double *w[TPJB_MAX_PADS], *wnew[TPJB_MAX_PADS], *pc[TPJB_MAX_PADS];
   double omega_w;
-  double *rw_prev[TPJB_MAX_PADS];
+  double *rw_prev[TPJB_MAX_PADS], *rf_prev[TPJB_MAX_PADS];
   double growth_journal, growth_housing; /* m */
   double setup_time;
+  /* continuation in speed (THD): the last two converged solutions, their
+   * speeds and loads; a solve at a new speed starts from their linear
+   * extrapolation (thd.md §3.4) */
+  double *Th[2][TPJB_MAX_PADS], Tinh[2][TPJB_MAX_PADS], Tjh[2], sh[2];
+  double lh[2][2];
+  int n_hist;
   int stage2, it2;            /* TEHD: pads coupled since outer iteration it2 */
   double *gV, *gH, *gw, *gb, *gx, *gtmp, *gq; /* GMRES work (thd_create) */
   int gn;
@@ -55,10 +61,12 @@ void tpjb__thd_destroy(tpjb_bearing *b) {
     tpjb_pad_set_props(tpjb_bearing_pad(b, i), NULL);
     tpjb_energy_destroy(&t->E[i]);
     tpjb_free(t->ctx, t->r_prev[i]);
+    tpjb_free(t->ctx, t->Th[0][i]);
+    tpjb_free(t->ctx, t->Th[1][i]);
     tpjb_pad_set_deformation(tpjb_bearing_pad(b, i), NULL);
     tpjb_solid_destroy(&t->S[i]);
     double *arr[] = {t->Tface[i], t->Tnew[i], t->w[i],
-                     t->wnew[i], t->pc[i], t->rw_prev[i]};
+                     t->wnew[i], t->pc[i], t->rw_prev[i], t->rf_prev[i]};
     for (size_t k = 0; k < sizeof arr / sizeof *arr; k++) tpjb_free(t->ctx, arr[k]);
   }
   double *g[] = {t->gV, t->gH, t->gw, t->gb, t->gx, t->gtmp, t->gq};
@@ -133,8 +141,14 @@ static int thd_create(tpjb_bearing *B) {
     g.keep_factors = c->model.level == TPJB_LEVEL_TEHD; /* pad responses */
     int st = tpjb_energy_create(&g, tpjb__bearing_lubricant(B), ctx, &t->E[i]);
     if (st >= 0) {
-      t->r_prev[i] = tpjb_calloc(ctx, tpjb_energy_size(t->E[i]), sizeof(double));
+      const size_t nl = tpjb_energy_size(t->E[i]);
+      t->r_prev[i] = tpjb_calloc(ctx, nl, sizeof(double));
       if (!t->r_prev[i]) st = TPJB_ERR_NOMEM;
+      if (c->model.level == TPJB_LEVEL_THD) {
+        t->Th[0][i] = tpjb_malloc(ctx, nl * sizeof(double));
+        t->Th[1][i] = tpjb_malloc(ctx, nl * sizeof(double));
+        if (!t->Th[0][i] || !t->Th[1][i]) st = TPJB_ERR_NOMEM;
+      }
     }
     if (st < 0) {
       tpjb__thd_destroy(B);
@@ -190,8 +204,9 @@ static int thd_create(tpjb_bearing *B) {
         t->wnew[i] = tpjb_calloc(ctx, nc, sizeof(double));
         t->pc[i] = tpjb_calloc(ctx, nc, sizeof(double));
         t->rw_prev[i] = tpjb_calloc(ctx, nc, sizeof(double));
+        t->rf_prev[i] = tpjb_calloc(ctx, nc, sizeof(double));
         if (!t->Tface[i] || !t->Tnew[i] || !t->w[i] ||
-            !t->wnew[i] || !t->pc[i] || !t->rw_prev[i])
+            !t->wnew[i] || !t->pc[i] || !t->rw_prev[i] || !t->rf_prev[i])
           st = TPJB_ERR_NOMEM;
       }
       if (st < 0) {
@@ -329,17 +344,21 @@ static void growths(const tpjb_case *c, struct tpjb__thd *t, double Ts) {
   t->growth_housing = gh;
 }
 
-/* Aitken factor of a vector iteration x <- x + omega r over all pads. */
-static double aitken(double **r_prev, double *const *xnew, double *const *x,
-                     const size_t *nl, int n, int it, double omega_prev,
-                     double first) {
-  double num = 0.0, den = 0.0;
+/* The sums of Aitken's factor over all pads, weight s^2: num = sum
+ * r_prev (r - r_prev), den = sum (r - r_prev)^2 with r = xnew - x. */
+static void aitken_sums(double **r_prev, double *const *xnew, double *const *x,
+                        const size_t *nl, int n, double s, double *num,
+                        double *den) {
   for (int i = 0; i < n; i++)
     for (size_t m = 0; m < nl[i]; m++) {
       double r = xnew[i][m] - x[i][m], d = r - r_prev[i][m];
-      num += r_prev[i][m] * d;
-      den += d * d;
+      *num += s * s * r_prev[i][m] * d;
+      *den += s * s * d * d;
     }
+}
+
+static double aitken_factor(double num, double den, int it, double omega_prev,
+                            double first) {
   double om = first;
   if (it > 1 && den > 0.0) {
     om = -omega_prev * num / den;
@@ -347,6 +366,15 @@ static double aitken(double **r_prev, double *const *xnew, double *const *x,
     if (om > 2.0) om = 2.0;
   }
   return om;
+}
+
+/* Aitken factor of a vector iteration x <- x + omega r over all pads. */
+static double aitken(double **r_prev, double *const *xnew, double *const *x,
+                     const size_t *nl, int n, int it, double omega_prev,
+                     double first) {
+  double num = 0.0, den = 0.0;
+  aitken_sums(r_prev, xnew, x, nl, n, 1.0, &num, &den);
+  return aitken_factor(num, den, it, omega_prev, first);
 }
 
 /* x <- x + omega (xnew - x) over all pads, keeping the residual for the
@@ -370,7 +398,8 @@ static double aitken_apply(double **r_prev, double *const *xnew, double **x,
  * (relaxed). Returns the largest changes of face temperature (K) and of
  * the film thickness (m). */
 static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
-                     double h_min, double *dTf, double *dw, tpjb_ctx *ctx) {
+                     double h_min, double rise, double *dTf, double *dw,
+                     tpjb_ctx *ctx) {
   const tpjb_case *c = tpjb_bearing_case(B);
   const int n = t->n_pads;
   size_t nl[TPJB_MAX_PADS];
@@ -400,13 +429,6 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
     st = tpjb_solid_thermal(t->S[i], t->gq, Ts, t->Tnew[i], ctx);
     if (st < 0) return st;
   }
-  *dTf = 0.0;
-  for (int i = 0; i < n; i++)
-    for (size_t m = 0; m < nl[i]; m++) {
-      double r = t->Tnew[i][m] - t->Tface[i][m];
-      if (fabs(r) > *dTf) *dTf = fabs(r);
-      t->Tface[i][m] = t->Tnew[i][m];
-    }
   growths(c, t, Ts);
   const double dg = t->growth_housing - t->growth_journal;
   for (int i = 0; i < n; i++) {
@@ -416,7 +438,27 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
     if (st < 0) return st;
     for (size_t m = 0; m < nl[i]; m++) t->wnew[i][m] += dg;
   }
-  double om = aitken(t->rw_prev, t->wnew, t->w, nl, n, it, t->omega_w, 1.0);
+  /* one Aitken factor for the coupled state (film temperatures, pad face
+   * temperatures, film thickness added): separate factors for the three
+   * parts of one coupled iteration cycle against each other where the
+   * coupling is strong (the five-pad case at 16000-18000 rpm). The added
+   * thickness is weighted so that a change of the whole clearance counts
+   * as much as one of the whole temperature rise. */
+  double *Tn[TPJB_MAX_PADS], *T[TPJB_MAX_PADS];
+  size_t nlf[TPJB_MAX_PADS];
+  for (int i = 0; i < n; i++) {
+    Tn[i] = (double *)tpjb_energy_solved(t->E[i]);
+    T[i] = tpjb_energy_temperature_mut(t->E[i]);
+    nlf[i] = tpjb_energy_size(t->E[i]);
+  }
+  const tpjb_pad_params *p0 = &c->bearing.pads[0];
+  const double Cb = p0->Cp * (1.0 - p0->preload);
+  const double sw = (rise > 1.0 ? rise : 1.0) / Cb;
+  double num = 0.0, den = 0.0;
+  aitken_sums(t->r_prev, Tn, T, nlf, n, 1.0, &num, &den);
+  aitken_sums(t->rf_prev, t->Tnew, t->Tface, nl, n, 1.0, &num, &den);
+  aitken_sums(t->rw_prev, t->wnew, t->w, nl, n, sw, &num, &den);
+  double om = aitken_factor(num, den, it, t->omega_w, 1.0);
   t->omega_w = om;
   { /* a step may close at most half of the thinnest film */
     double rmax = 0.0;
@@ -427,6 +469,9 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
       }
     if (rmax * om > 0.5 * h_min && rmax > 0.0) om = 0.5 * h_min / rmax;
   }
+  t->omega = om;
+  aitken_apply(t->r_prev, Tn, T, nlf, n, om);
+  *dTf = aitken_apply(t->rf_prev, t->Tnew, t->Tface, nl, n, om);
   *dw = aitken_apply(t->rw_prev, t->wnew, t->w, nl, n, om);
   for (int i = 0; i < n; i++)
     tpjb_pad_set_deformation(tpjb_bearing_pad(B, i), t->w[i]);
@@ -565,6 +610,58 @@ static double sample_mid(const tpjb_energy *E, double xf, int face) {
   return s / nj;
 }
 
+/* Continuation in speed (THD only): record a converged solution, and
+ * start a solve at a new speed, at the same load, from the secant
+ * extrapolation of the last two (or keep the last one where the new speed
+ * lies farther than twice their spacing, or the load changed).  Only the
+ * starting point changes: the converged solution is the same to the
+ * iteration's tolerance. */
+static void history_push(struct tpjb__thd *t, const tpjb_operating *op) {
+  const int n = t->n_pads;
+  if (!t->Th[0][0]) return;
+  for (int i = 0; i < n; i++) { /* slot 0 <- 1, slot 1 <- now */
+    double *old = t->Th[0][i];
+    t->Th[0][i] = t->Th[1][i];
+    t->Th[1][i] = old;
+    t->Tinh[0][i] = t->Tinh[1][i];
+    memcpy(t->Th[1][i], tpjb_energy_temperature(t->E[i]),
+           tpjb_energy_size(t->E[i]) * sizeof(double));
+    t->Tinh[1][i] = t->T_in[i];
+  }
+  t->Tjh[0] = t->Tjh[1];
+  t->sh[0] = t->sh[1];
+  memcpy(t->lh[0], t->lh[1], sizeof t->lh[0]);
+  t->Tjh[1] = t->T_journal;
+  t->sh[1] = op->speed;
+  t->lh[1][0] = op->load[0];
+  t->lh[1][1] = op->load[1];
+  if (t->n_hist < 2) t->n_hist++;
+}
+
+static void history_predict(tpjb_bearing *B, struct tpjb__thd *t,
+                            const tpjb_operating *op, double Ts) {
+  if (t->n_hist < 2 || op->speed == t->sh[1]) return;
+  const double ds = t->sh[1] - t->sh[0], f = (op->speed - t->sh[1]) / ds;
+  const double l0 = hypot(t->lh[1][0], t->lh[1][1]);
+  const double dl = hypot(op->load[0] - t->lh[1][0], op->load[1] - t->lh[1][1]);
+  const double dl0 = hypot(t->lh[0][0] - t->lh[1][0], t->lh[0][1] - t->lh[1][1]);
+  if (!(ds != 0.0) || fabs(f) > 2.0 || dl > 1e-9 * l0 || dl0 > 1e-9 * l0)
+    return;
+  for (int i = 0; i < t->n_pads; i++) {
+    double *T = tpjb_energy_temperature_mut(t->E[i]);
+    const size_t nl = tpjb_energy_size(t->E[i]);
+    for (size_t m = 0; m < nl; m++) {
+      double v = t->Th[1][i][m] + f * (t->Th[1][i][m] - t->Th[0][i][m]);
+      T[m] = v > Ts ? v : Ts;
+    }
+    double v = t->Tinh[1][i] + f * (t->Tinh[1][i] - t->Tinh[0][i]);
+    t->T_in[i] = v > Ts ? v : Ts;
+    tpjb_energy_update_props(t->E[i], tpjb_pad_pressure(tpjb_bearing_pad(B, i)));
+  }
+  double v = t->Tjh[1] + f * (t->Tjh[1] - t->Tjh[0]);
+  t->T_journal = v > Ts ? v : Ts;
+}
+
 int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
   const tpjb_case *c = tpjb_bearing_case(B);
   const tpjb_solver_params *sp = &c->solver;
@@ -601,10 +698,13 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
         t->Tface[i][m] = Ts;
         t->w[i][m] = 0.0;
         t->rw_prev[i][m] = 0.0;
+        t->rf_prev[i][m] = 0.0;
       }
       tpjb_pad_set_deformation(tpjb_bearing_pad(B, i), t->w[i]);
     }
     t->started = 1;
+  } else if (!t->tehd) {
+    history_predict(B, t, &c->operating, Ts);
   }
   if (!adiabatic) t->T_journal = c->operating.T_journal;
   const double rho_s = tpjb_lubricant_density(lub, Ts, NULL);
@@ -667,8 +767,10 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
         T[i] = tpjb_energy_temperature_mut(t->E[i]);
         nl[i] = tpjb_energy_size(t->E[i]);
       }
-      t->omega = aitken(t->r_prev, Tn, T, nl, n, it, t->omega, sp->thd_relax);
-      aitken_apply(t->r_prev, Tn, T, nl, n, t->omega);
+      if (!(t->tehd && t->stage2)) { /* stage 2: jointly, tehd_step */
+        t->omega = aitken(t->r_prev, Tn, T, nl, n, it, t->omega, sp->thd_relax);
+        aitken_apply(t->r_prev, Tn, T, nl, n, t->omega);
+      }
     }
     /* TEHD in two stages: first the THD film with adiabatic pads until its
      * temperatures are within 1 % of its rise (a cold film dissipates far
@@ -682,13 +784,14 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
         for (int m = 0; m < g->nx * g->nz; m++) {
           t->Tface[i][m] = tpjb_energy_pad_face(t->E[i], m);
           t->rw_prev[i][m] = 0.0;
+          t->rf_prev[i][m] = 0.0;
         }
       }
       w_ok = 0;
       dT = INFINITY;
     } else if (t->tehd && t->stage2) {
       double dTf = 0.0, dw = 0.0;
-      st = tehd_step(B, t, it - t->it2, Ts, res->h_min, &dTf, &dw, ctx);
+      st = tehd_step(B, t, it - t->it2, Ts, res->h_min, rise, &dTf, &dw, ctx);
       if (st < 0) break;
       if (dTf > dT) dT = dTf;
       const tpjb_pad_params *p0 = &c->bearing.pads[0];
@@ -711,6 +814,7 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     }
   }
   if (it > sp->thd_max_iter) it = sp->thd_max_iter;
+  if (converged && !t->tehd) history_push(t, &c->operating);
   /* results: the mechanical ones are in res from the last solve */
   const double w = half ? 2.0 : 1.0;
   res->thd_iterations = it;
@@ -795,8 +899,9 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     res->hot_clearance = Cb + (n ? wpiv / n : 0.0);
     res->solid_setup_time = t->setup_time;
   }
-  res->mu_effective = tpjb_lubricant_viscosity(
-      lub, mout > 0 ? hout / mout : Ts, 0.0, NULL, NULL);
+  res->T_effective = mout > 0 ? hout / mout : Ts;
+  res->mu_effective = tpjb_lubricant_viscosity(lub, res->T_effective, 0.0,
+                                               NULL, NULL);
   res->energy_factorizations -= ef0;
   res->factorizations = mech_fact + res->energy_factorizations;
   res->reynolds_solves = mech_solves;
