@@ -444,7 +444,7 @@ static void test_errors(void) {
               "/nonexistent/dir/x.yaml: cannot open: No such file or "
               "directory (and no built-in case has this name: dtu-two-pad, "
               "florence-five-pad-tehd, florence-five-pad, plain-journal, "
-              "rotor-paper000-w1, rotor-paper000-w2, rotor-paper000-w3, "
+              "rotor-paper000-w1-thd, rotor-paper000-w1, rotor-paper000-w2, rotor-paper000-w3, "
               "rotor-two-disc)");
   }
 }
