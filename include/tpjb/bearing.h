@@ -115,6 +115,11 @@ typedef struct {
   double T_ref;               /* K, temperature of the cold clearances (20 C) */
   int housing_thermal;        /* housing (pivot circle) thermal growth (0) */
   double housing_alpha;       /* 1/K (12e-6) */
+  double film_coefficient;    /* W/(m^2 K), paper 000's h_film between the
+                                 film and the pad face (Robin condition);
+                                 0 (default): continuity of temperature */
+  tpjb_solid_support pivot_support; /* rigid patch (default) or Winkler
+                                 springs of the pivot's contact stiffness */
 } tpjb_tehd_params;
 
 /* Material presets: "steel", "brass", "bronze", "babbitt" (tin based);
@@ -242,6 +247,12 @@ typedef struct {
   double T_face_max;      /* K, hottest point of the pad face */
   double T_sensor;        /* K, in the body at 75 % of the arc, mid-length,
                              tehd.sensor_depth below the face */
+  double heat_sump;       /* W, what the pad body convects to the sump
+                             (= the heat into the pad at convergence) */
+  double support_stiffness;  /* tehd.pivot_support contact: N/m, the
+                             springs' total stiffness (whole pad) */
+  double support_deflection; /* m, their mean compression (the pad body's
+                             pivot deflection; removed from w_pad) */
   double flow_lead_oil, flow_trail_oil; /* m^3/s (at the supply density) the
                              energy equation carries in at the leading and
                              out at the trailing edge: the Reynolds flows

@@ -65,6 +65,11 @@ typedef struct {
   double T_journal;    /* journal face (xi = 1) */
   double T_pad;        /* pad face (xi = 0) when fixed; NAN = adiabatic */
   const double *T_pad_field; /* per column (nx nz), overrides T_pad; NULL */
+  double film_coefficient; /* W/(m^2 K): with a given pad temperature, the
+                           face condition q = h_film (T_w - T_pad), T_w the
+                           film's temperature at its pad-side boundary
+                           (paper 000's film coefficient; energy.md E9c);
+                           0 (default): continuity, T_w = T_pad */
   double relax;        /* T <- T + relax (T_solved - T) at commit; 1;
                           <= 0: T unchanged (the caller relaxes) */
   int cross_conduction; /* 1 (default); 0: no conduction across the film

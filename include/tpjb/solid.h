@@ -60,6 +60,20 @@ typedef struct {
 
 typedef enum { TPJB_SOLID_FULL = 0, TPJB_SOLID_MODAL } tpjb_solid_reduction;
 
+/* Pivot support of the body (docs/theory/solid.md §3):
+ *   RIGID:   the back-face nodes of the pivot patch held fixed (S13);
+ *   CONTACT: the patch nodes on distributed normal springs (Winkler, along
+ *            the pivot's radial direction, each node's share of the patch
+ *            area) of total stiffness support_stiffness, with the
+ *            tangential rigid-body motions held at the pivot node
+ *            (statically determinate); the mean normal displacement of the
+ *            patch (the spring deflection: the film's pivot deflection) is
+ *            removed from the returned displacement (S13b). */
+typedef enum {
+  TPJB_SOLID_SUPPORT_RIGID = 0,
+  TPJB_SOLID_SUPPORT_CONTACT
+} tpjb_solid_support;
+
 typedef struct {
   double R_face;     /* m, radius of the film face (journal R + C_p) */
   double thickness;  /* m, body + babbitt */
@@ -79,6 +93,16 @@ typedef struct {
   int n_modes;       /* MODAL: Ritz vectors (>= 6 advised, 1..512; 16:
                         face pressures of degree <= 3 and 6 temperature
                         shapes, docs/theory/solid.md §6) */
+  tpjb_solid_support support; /* RIGID (default) or CONTACT */
+  double support_stiffness;   /* CONTACT: N/m, total normal stiffness of the
+                                 patch springs on the modelled body (half of
+                                 the pivot's on a half model) at which the
+                                 stiffness is factorized; changed later by
+                                 tpjb_solid_set_support_stiffness */
+  int support_variable;       /* CONTACT: prepare the stiffness updates of
+                                 tpjb_solid_set_support_stiffness (one
+                                 solve per patch node at create); 0: the
+                                 stiffness stays support_stiffness */
 } tpjb_solid_params;
 
 /* Steel body, no babbitt, h_conv 50, FULL, 16 modes; geometry unset. */
@@ -105,6 +129,13 @@ typedef struct {
   long nnz_factors;       /* entries of both Cholesky factors */
   double flops_factors;   /* CHOLMOD's flop count of both factorizations */
   double time_assembly, time_factor, time_basis; /* s, parts of setup_time */
+  /* CONTACT support */
+  double support_stiffness;  /* N/m, the springs' current total stiffness */
+  double support_deflection; /* m, mean normal displacement of the patch
+                                along the pivot direction in the last
+                                deform (= spring force / stiffness), removed
+                                from w and the nodal displacement */
+  double support_force;      /* N, total spring force of the last deform */
 } tpjb_solid_stats;
 
 typedef struct tpjb_solid tpjb_solid;
@@ -139,11 +170,25 @@ int tpjb_solid_thermal(tpjb_solid *s, const double *q_face, double T_sink,
 int tpjb_solid_deform(tpjb_solid *s, const double *p_face, double T_ref,
                       double *w_face, tpjb_ctx *ctx);
 
+/* CONTACT: set the total spring stiffness (N/m, > 0) for the following
+ * deforms, e.g. a Hertz pivot linearized at the current pivot load. The
+ * factorization at params.support_stiffness is kept: the change is a
+ * low-rank update of the patch springs, solved exactly by the
+ * Sherman-Morrison-Woodbury formula with a small dense matrix (one row
+ * per patch node) factorized here (MODAL: the reduced stiffness, one
+ * row per mode). No allocation. TPJB_ERR_INPUT on a RIGID body. */
+int tpjb_solid_set_support_stiffness(tpjb_solid *s, double K, tpjb_ctx *ctx);
+
 /* MODAL only: the same deformation by the full factorization, and the
  * relative error of the reduced face displacement (stats.modal_error);
  * the nodal displacement and w stats left are the full solve's. */
 int tpjb_solid_check_reduction(tpjb_solid *s, const double *p_face,
                                double T_ref, tpjb_ctx *ctx);
+
+/* Area (m^2) of the film face of cell c (the element face: a chord of
+ * the arc at R_face, so not the film's cell area R dtheta dz): a flux
+ * given per film area is scaled by their ratio to carry the same heat. */
+double tpjb_solid_face_cell_area(const tpjb_solid *s, int c);
 
 /* Temperature at a point of the body (pad-local theta in [0, arc],
  * r in [R_face, R_face + thickness], z in the modelled range), by

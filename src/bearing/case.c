@@ -89,6 +89,8 @@ void tpjb_case_default(tpjb_case *c) {
   t->T_ref = 293.15;
   t->housing_thermal = 0;
   t->housing_alpha = 12e-6;
+  t->film_coefficient = 0.0; /* continuity */
+  t->pivot_support = TPJB_SOLID_SUPPORT_RIGID;
 }
 
 /* Start angle of the pad's span [start, start + arc] (counterclockwise). */
@@ -386,6 +388,28 @@ static int check_tehd(const tpjb_case *c, tpjb_ctx *ctx) {
   if (!(t->patch_angle >= 0.0 && t->patch_width >= 0.0))
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "tehd.pivot_patch: half-widths must be >= 0");
+  if (!(t->film_coefficient >= 0.0 && t->film_coefficient < INFINITY))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "tehd.film_coefficient: must be >= 0 W/(m^2 K) and "
+                      "finite (0: continuity), got %g", t->film_coefficient);
+  if (t->pivot_support != TPJB_SOLID_SUPPORT_RIGID &&
+      t->pivot_support != TPJB_SOLID_SUPPORT_CONTACT)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "tehd.pivot_support: unknown support %d",
+                      (int)t->pivot_support);
+  if (c->model.level == TPJB_LEVEL_TEHD &&
+      t->pivot_support == TPJB_SOLID_SUPPORT_CONTACT)
+    for (int i = 0; i < c->bearing.n_pads && i < TPJB_MAX_PADS; i++) {
+      const tpjb_pad_params *p = &c->bearing.pads[i];
+      if (!p->tilt_free || !tpjb_pivot_is_flexible(&p->pivot))
+        return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                          "tehd.pivot_support: contact needs a flexible "
+                          "pivot (bearing.pads.pivot.type linear, "
+                          "hertz_sphere or hertz_cylinder) on every pad; "
+                          "pad %d has %s",
+                          i + 1, p->tilt_free ? "a rigid pivot"
+                                              : "no pivot (fixed pad)");
+    }
   if (c->model.level == TPJB_LEVEL_TEHD && c->bearing.periodic)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "model.level: tehd needs pads (a 360 deg sleeve is not "

@@ -39,6 +39,7 @@ struct tpjb__thd {
   tpjb_solid *S[TPJB_MAX_PADS];
   double *Tface[TPJB_MAX_PADS], *Tnew[TPJB_MAX_PADS];
   double *w[TPJB_MAX_PADS], *wnew[TPJB_MAX_PADS], *pc[TPJB_MAX_PADS];
+  double *qscale[TPJB_MAX_PADS]; /* film cell area / pad face cell area */
   double omega_w;
   double *rw_prev[TPJB_MAX_PADS];
   double growth_journal, growth_housing; /* m */
@@ -66,7 +67,7 @@ void tpjb__thd_destroy(tpjb_bearing *b) {
     tpjb_pad_set_deformation(tpjb_bearing_pad(b, i), NULL);
     tpjb_solid_destroy(&t->S[i]);
     double *arr[] = {t->Tface[i], t->Tnew[i], t->w[i],
-                     t->wnew[i], t->pc[i], t->rw_prev[i]};
+                     t->wnew[i], t->pc[i], t->rw_prev[i], t->qscale[i]};
     for (size_t k = 0; k < sizeof arr / sizeof *arr; k++) tpjb_free(t->ctx, arr[k]);
   }
   double *g[] = {t->gV, t->gH, t->gw, t->gb, t->gx, t->gtmp, t->gq};
@@ -111,6 +112,24 @@ static void topology(struct tpjb__thd *t, const tpjb_case *c) {
   }
   for (int m = 0; m < n && k < n; m++) /* odd layouts: the rest in order */
     if (!seen[m]) t->order[k++] = m;
+}
+
+/* Normal stiffness (N/m) of a pad's pivot contact for the springs of
+ * tehd.pivot_support contact: the linear law's K; a Hertz law linearized,
+ * dF/du at the pivot deflection u (NAN: at the bearing load, the
+ * reference of the factorization), not below its stiffness at 1 % of the
+ * bearing load (an unloaded Hertz contact has none, and the pad on its
+ * springs would be free). */
+static double contact_stiffness(const tpjb_case *c, const tpjb_pivot_params *pv,
+                                double u) {
+  if (pv->type == TPJB_PIVOT_LINEAR) return pv->stiffness;
+  double W = hypot(c->operating.load[0], c->operating.load[1]);
+  if (!(W > 0.0)) W = 1e3; /* given journal position: a nominal 1 kN */
+  double kf = 0.0, k = 0.0;
+  tpjb_pivot_force(pv, tpjb_pivot_deflection(pv, 1e-2 * W), &kf);
+  if (isnan(u)) tpjb_pivot_force(pv, tpjb_pivot_deflection(pv, W), &k);
+  else tpjb_pivot_force(pv, u, &k);
+  return k > kf ? k : kf;
 }
 
 static int thd_create(tpjb_bearing *B) {
@@ -184,12 +203,24 @@ static int thd_create(tpjb_bearing *B) {
       sp.h_conv = tp->h_conv;
       sp.reduction = tp->reduction;
       sp.n_modes = tp->modes;
+      if (tp->pivot_support == TPJB_SOLID_SUPPORT_CONTACT) {
+        /* Winkler springs of the pivot's stiffness (half of it on a half
+         * model), factorized at the linear law's K or, for Hertz, at the
+         * bearing load (tehd.md §1.2b) */
+        sp.support = TPJB_SOLID_SUPPORT_CONTACT;
+        sp.support_variable = pp->pivot.type != TPJB_PIVOT_LINEAR;
+        sp.support_stiffness =
+            (half ? 0.5 : 1.0) * contact_stiffness(c, &pp->pivot, NAN);
+      }
       int st, like = -1; /* identical pads share one factorized model */
       for (int k = 0; k < i && like < 0; k++) {
         const tpjb_solid_params *q = tpjb_solid_params_of(t->S[k]);
         if (q->R_face == sp.R_face && q->thickness == sp.thickness &&
             q->arc == sp.arc && q->n_theta == sp.n_theta && q->n_z == sp.n_z &&
             q->pivot_frac == sp.pivot_frac && q->patch_theta == sp.patch_theta &&
+            q->support == sp.support &&
+            q->support_stiffness == sp.support_stiffness &&
+            q->support_variable == sp.support_variable &&
             !memcmp(&q->body, &sp.body, sizeof sp.body))
           like = k;
       }
@@ -204,9 +235,13 @@ static int thd_create(tpjb_bearing *B) {
         t->wnew[i] = tpjb_calloc(ctx, nc, sizeof(double));
         t->pc[i] = tpjb_calloc(ctx, nc, sizeof(double));
         t->rw_prev[i] = tpjb_calloc(ctx, nc, sizeof(double));
+        t->qscale[i] = tpjb_calloc(ctx, nc, sizeof(double));
         if (!t->Tface[i] || !t->Tnew[i] || !t->w[i] ||
-            !t->wnew[i] || !t->pc[i] || !t->rw_prev[i])
+            !t->wnew[i] || !t->pc[i] || !t->rw_prev[i] || !t->qscale[i])
           st = TPJB_ERR_NOMEM;
+        const double Af = tpjb_film_dx(f) * tpjb_film_dz(f);
+        for (size_t m = 0; m < nc && st >= 0; m++)
+          t->qscale[i][m] = Af / tpjb_solid_face_cell_area(t->S[i], (int)m);
       }
       if (st < 0) {
         tpjb__thd_destroy(B);
@@ -238,13 +273,25 @@ typedef struct {
   tpjb_energy *E;
   tpjb_solid *S;
   double *tmp, *tq;
+  const double *scale; /* film cell area / pad face cell area */
   tpjb_ctx *ctx;
 } iface_op;
+
+/* The pad's conduction for a flux per film area q (W/m^2): the face
+ * cells of the body are chords at R + C_p, larger than the film's cells
+ * (R dtheta dz), so the flux is rescaled to carry the same heat per cell
+ * (the film's heat into the pad = the pad's heat in). q is overwritten. */
+static int pad_thermal(tpjb_solid *S, const double *scale, double *q, int n,
+                       double T_sink, double *T_face, tpjb_ctx *ctx) {
+  for (int m = 0; m < n; m++) q[m] *= scale[m];
+  return tpjb_solid_thermal(S, q, T_sink, T_face, ctx);
+}
 
 static int iface_apply(const iface_op *op, const double *x, double *y, int n) {
   int st = tpjb_energy_pad_response(op->E, x, op->tq, op->ctx);
   /* the pad is linear: T_face = T_sink + A q; A q with a 1 K sink */
-  if (st >= 0) st = tpjb_solid_thermal(op->S, op->tq, 1.0, op->tmp, op->ctx);
+  if (st >= 0)
+    st = pad_thermal(op->S, op->scale, op->tq, n, 1.0, op->tmp, op->ctx);
   if (st < 0) return st;
   for (int m = 0; m < n; m++) y[m] = x[m] - (op->tmp[m] - 1.0);
   return 0;
@@ -384,7 +431,9 @@ static double aitken_apply(double **r_prev, double *const *xnew, double **x,
  * (relaxed). Returns the largest changes of face temperature (K) and of
  * the film thickness (m). */
 static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
-                     double h_min, double *dTf, double *dw, tpjb_ctx *ctx) {
+                     const tpjb_bearing_result *res, double *dTf, double *dw,
+                     tpjb_ctx *ctx) {
+  const double h_min = res->h_min;
   const tpjb_case *c = tpjb_bearing_case(B);
   const int n = t->n_pads;
   size_t nl[TPJB_MAX_PADS];
@@ -396,10 +445,11 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
      * (I - A J) d = S(q) - T_face, GMRES (docs/theory/tehd.md §1) */
     const double *q = tpjb_energy_pad_flux(t->E[i]);
     const int nn = (int)nl[i];
-    st = tpjb_solid_thermal(t->S[i], q, Ts, t->Tnew[i], ctx);
+    memcpy(t->gq, q, sizeof(double) * nl[i]);
+    st = pad_thermal(t->S[i], t->qscale[i], t->gq, nn, Ts, t->Tnew[i], ctx);
     if (st < 0) return st;
     for (int m = 0; m < nn; m++) t->gb[m] = t->Tnew[i][m] - t->Tface[i][m];
-    iface_op op = {t->E[i], t->S[i], t->gtmp, t->gq, ctx};
+    iface_op op = {t->E[i], t->S[i], t->gtmp, t->gq, t->qscale[i], ctx};
     int gi = 0;
     st = gmres(&op, t->gb, t->gx, nn, 1e-10, 300, t->gV, t->gH, t->gw, &gi);
     if (st < 0) return st;
@@ -411,7 +461,7 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
     st = tpjb_energy_pad_response(t->E[i], t->gx, t->gq, ctx);
     if (st < 0) return st;
     for (int m = 0; m < nn; m++) t->gq[m] += q[m];
-    st = tpjb_solid_thermal(t->S[i], t->gq, Ts, t->Tnew[i], ctx);
+    st = pad_thermal(t->S[i], t->qscale[i], t->gq, nn, Ts, t->Tnew[i], ctx);
     if (st < 0) return st;
   }
   *dTf = 0.0;
@@ -426,6 +476,15 @@ static int tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it, double Ts,
   for (int i = 0; i < n; i++) {
     const double *p = tpjb_pad_pressure(tpjb_bearing_pad(B, i));
     for (size_t m = 0; m < nl[i]; m++) t->pc[i][m] = p[m] - c->model.p_ambient;
+    const tpjb_pad_params *pp = &c->bearing.pads[i];
+    if (c->tehd.pivot_support == TPJB_SOLID_SUPPORT_CONTACT &&
+        pp->pivot.type != TPJB_PIVOT_LINEAR) { /* Hertz: at the pivot load */
+      const double k = contact_stiffness(c, &pp->pivot,
+                                         res->pads[i].q[TPJB_Q_PIVOT]);
+      st = tpjb_solid_set_support_stiffness(t->S[i], (t->half ? 0.5 : 1.0) * k,
+                                            ctx);
+      if (st < 0) return st;
+    }
     st = tpjb_solid_deform(t->S[i], t->pc[i], c->tehd.T_ref, t->wnew[i], ctx);
     if (st < 0) return st;
     for (size_t m = 0; m < nl[i]; m++) t->wnew[i][m] += dg;
@@ -700,8 +759,10 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
       bc[i].T_side = Ts;
       bc[i].T_journal = t->T_journal;
       bc[i].relax = 0.0; /* relaxed below */
-      if (t->tehd && t->stage2) /* conducting pad at its face temperature */
+      if (t->tehd && t->stage2) { /* conducting pad at its face temperature */
         bc[i].T_pad_field = t->Tface[i];
+        bc[i].film_coefficient = c->tehd.film_coefficient; /* 0: continuity */
+      }
       st = tpjb_energy_solve(t->E[i], &fl[i], &bc[i], &t->er[i], ctx);
     }
     if (st < 0) break;
@@ -756,7 +817,7 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
       dT = INFINITY;
     } else if (t->tehd && t->stage2) {
       double dTf = 0.0, dw = 0.0;
-      st = tehd_step(B, t, it - t->it2, Ts, res->h_min, &dTf, &dw, ctx);
+      st = tehd_step(B, t, it - t->it2, Ts, res, &dTf, &dw, ctx);
       if (st < 0) break;
       if (dTf > dT) dT = dTf;
       const tpjb_pad_params *p0 = &c->bearing.pads[0];
@@ -836,6 +897,9 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
       const tpjb_solid_stats *ss = tpjb_solid_stats_of(t->S[i]);
       const tpjb_pad_params *pp = &c->bearing.pads[i];
       size_t nc = (size_t)g->nx * g->nz;
+      pr->heat_sump = (half ? 2.0 : 1.0) * ss->heat_out;
+      pr->support_stiffness = (half ? 2.0 : 1.0) * ss->support_stiffness;
+      pr->support_deflection = ss->support_deflection;
       pr->w_max = ss->w_max;
       pr->w_min = ss->w_min;
       pr->crowning = ss->crowning;

@@ -474,9 +474,15 @@ static void layer_flows(tpjb_energy *E, const tpjb_energy_flow *F, double U) {
 }
 
 /* Conductance (W/K) from the first layer's centre to the given pad-face
- * temperature: the half layer k A / (h dxi / 2) (E9b). */
-static double pad_face_conductance(double k, double area, double h, double dxi) {
-  return k * area / (0.5 * h * dxi);
+ * temperature: the half layer k A / (h dxi / 2) (E9b), in series with the
+ * film coefficient h_f A when h_f > 0 (E9c: the film's boundary
+ * temperature T_w between them eliminated). */
+static double pad_face_conductance(double k, double area, double h, double dxi,
+                                   double hf) {
+  const double D = k * area / (0.5 * h * dxi);
+  if (!(hf > 0.0)) return D;
+  const double Dh = hf * area;
+  return D * Dh / (D + Dh);
 }
 
 /* Add a to A[n][slot] of slice j. */
@@ -605,7 +611,8 @@ static void assemble_slice(tpjb_energy *E, int j, const tpjb_energy_flow *F,
           diag += D;
           addA(E, Ax, n, SLOT_S, -D);
         } else if (pad_fixed) {
-          double D = pad_face_conductance(kc, area, h, dxi);
+          double D = pad_face_conductance(kc, area, h, dxi,
+                                          bc->film_coefficient);
           diag += D;
           rhs += D * Tpad;
           E->dP[c] = D;
@@ -1014,7 +1021,7 @@ int tpjb_energy_commit(tpjb_energy *E, const tpjb_energy_flow *F,
         }
         if (walls && k == 0 && !isnan(Tpad)) {
           double D = pad_face_conductance(E->kk[m], E->dx * E->dz * th, h,
-                                          E->dxi);
+                                          E->dxi, bc->film_coefficient);
           qp += D * (T - Tpad);
           E->qpad[c] = D * (T - Tpad) / (E->dx * E->dz);
         }

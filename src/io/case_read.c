@@ -1587,6 +1587,11 @@ static const char *const reduction_names[] = {"full", "modal"};
 static const int reduction_values[] = {TPJB_SOLID_FULL, TPJB_SOLID_MODAL};
 static const enum_spec reduction_enum = {2, reduction_names, reduction_values,
                                          NULL, 0};
+static const char *const support_names[] = {"rigid", "contact"};
+static const int support_values[] = {TPJB_SOLID_SUPPORT_RIGID,
+                                     TPJB_SOLID_SUPPORT_CONTACT};
+static const enum_spec support_enum = {2, support_names, support_values, NULL,
+                                       0};
 static const key tehd_keys[] = {
     {"pad_material", read_material, offsetof(case_in, c.tehd.pad), 0,
      TPJB_QTY_NONE, 0, 0, NULL},
@@ -1600,7 +1605,11 @@ static const key tehd_keys[] = {
     TEH("sensor_depth", sensor_depth, TPJB_QTY_LENGTH, 0, INF, 0),
     TEH("tol", tol, TPJB_QTY_NONE, 0, 1, LO_OPEN | HI_OPEN),
     {"journal", read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &journal_growth_section},
-    {"housing", read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &housing_section}};
+    {"housing", read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &housing_section},
+    TEH("film_coefficient", film_coefficient, TPJB_QTY_HEAT_TRANSFER, 0, INF,
+        LO_OPEN | HI_OPEN),
+    {"pivot_support", read_enum, offsetof(case_in, c.tehd.pivot_support), 0,
+     TPJB_QTY_NONE, 0, 0, &support_enum}};
 static const section tehd_section = SECTION(tehd_keys, 0, NULL);
 
 /* ---- output, sweep (docs/user/output.md, docs/user/sweep.md) ----------------

@@ -219,6 +219,13 @@ char *tpjb_io_summary_json(const tpjb_case *c, const tpjb_bearing_result *r,
         json_object_set_new(po, "deformation", de);
         json_object_set_new(po, "T_face_max_C", num(K2C(p->T_face_max)));
         json_object_set_new(po, "T_sensor_C", num(K2C(p->T_sensor)));
+        json_object_set_new(po, "heat_to_sump_W", num(p->heat_sump));
+        if (c->tehd.pivot_support == TPJB_SOLID_SUPPORT_CONTACT) {
+          json_t *su = json_object();
+          json_object_set_new(su, "stiffness_N_m", num(p->support_stiffness));
+          json_object_set_new(su, "deflection_m", num(p->support_deflection));
+          json_object_set_new(po, "pivot_support", su);
+        }
       }
     } else {
       json_object_set_new(po, "T_75_C", num(K2C(supply_temperature(c, r))));

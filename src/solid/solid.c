@@ -5,6 +5,7 @@
 
 #include <cholmod.h>
 #include <float.h>
+#include <lapacke.h>
 #include <math.h>
 #include <string.h>
 
@@ -56,6 +57,24 @@ struct tpjb_solid {
   double *MT;  /* nm nn: Phi^T H (thermal loads of unit nodal Delta T) */
   double *Wm;  /* nc nm: face w of the Ritz vectors */
   double *qm;  /* nm */
+  /* CONTACT support (S13b): springs p_a along the pivot direction d at
+   * the ns patch nodes, stiffness K s_a p_a p_a^T (sum s_a = 1),
+   * factorized at K_ref = params.support_stiffness (shared) */
+  int ns;
+  int *sp_eq;     /* 2 ns: equations of u_r, u_theta of node a (-1 fixed) */
+  double *sp_c;   /* 2 ns: components of d in the nodal frame */
+  double *sp_s;   /* ns: area shares s_a */
+  double *d_node; /* 3 nn: d in every node's nodal components */
+  double *d_cell; /* nc: the face w of a unit translation along d */
+  double *Zs;     /* nU ns: K_ref^-1 p_a (support_variable) */
+  double *Gs;     /* ns ns: p_a^T K_ref^-1 p_b */
+  double *PPhi;   /* ns nm: p_a^T Phi_k (MODAL) */
+  /* own: the current stiffness and its update */
+  double k_cur, dk;
+  double *Ms;     /* ns ns: LU of I + dk S G */
+  lapack_int *ipiv;
+  double *ys;     /* ns */
+  double *Kr;     /* nm nm: Cholesky of Phi^T K Phi (MODAL) */
 };
 
 /* ---- parameters, accessors ---------------------------------------------- */
@@ -228,6 +247,15 @@ static int check_params(const tpjb_solid_params *p,
   if (!(p->h_conv >= 0.0) || !isfinite(p->h_conv))
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "solid: h_conv = %g W/(m^2 K) < 0",
                       p->h_conv);
+  if (p->support != TPJB_SOLID_SUPPORT_RIGID &&
+      p->support != TPJB_SOLID_SUPPORT_CONTACT)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "solid: unknown support %d",
+                      (int)p->support);
+  if (p->support == TPJB_SOLID_SUPPORT_CONTACT &&
+      !(p->support_stiffness > 0.0 && isfinite(p->support_stiffness)))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "solid: contact support stiffness %g N/m must be > 0 "
+                      "and finite", p->support_stiffness);
   if (p->reduction != TPJB_SOLID_FULL && p->reduction != TPJB_SOLID_MODAL)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "solid: unknown reduction %d",
                       (int)p->reduction);
@@ -285,6 +313,34 @@ static void build_supports(tpjb_solid *s) {
       const int n = node_id(s, it, s->nr, iz);
       s->patch[n] = fabs(s->th[it] - tc) <= ht && fabs(s->zz[iz]) <= hz;
     }
+  /* CONTACT (S13b): the patch on springs; the tangential rigid-body
+   * motions held statically determinate: u_theta (and u_z, full model) at
+   * the back-face node P nearest the pivot, and on a full model u_theta at
+   * the patch node farthest from P axially in P's column (the rotation
+   * about the radial axis); the symmetry plane of a half model holds the
+   * axial translation and the rotations about r and theta */
+  const int contact = p->support == TPJB_SOLID_SUPPORT_CONTACT && !s->o.fix;
+  int itP = 0, izP = 0, izQ = -1;
+  if (contact) {
+    double best = INFINITY, zc = p->half ? s->zz[0] : 0.0;
+    for (int iz = 0; iz <= s->nz; iz++)
+      for (int it = 0; it <= s->nt; it++) {
+        const double d = fabs(s->th[it] - tc) / span + fabs(s->zz[iz] - zc) /
+                                                           p->length;
+        if (s->patch[node_id(s, it, s->nr, iz)] && d < best - 1e-12) {
+          best = d;
+          itP = it;
+          izP = iz;
+        }
+      }
+    double far = -1.0;
+    for (int iz = 0; iz <= s->nz && !p->half; iz++)
+      if (s->patch[node_id(s, itP, s->nr, iz)] &&
+          fabs(s->zz[iz] - s->zz[izP]) > far + 1e-12 * p->length) {
+        far = fabs(s->zz[iz] - s->zz[izP]);
+        izQ = iz;
+      }
+  }
   for (int iz = 0; iz <= s->nz; iz++)
     for (int ir = 0; ir <= s->nr; ir++)
       for (int it = 0; it <= s->nt; it++) {
@@ -294,7 +350,11 @@ static void build_supports(tpjb_solid *s) {
           double x[3] = {s->X[3 * n], s->X[3 * n + 1], s->X[3 * n + 2]};
           m = s->o.fix(s->o.user, it, ir, iz, x) & 7;
         } else {
-          if (s->patch[n]) m = 7;
+          if (s->patch[n] && !contact) m = 7;
+          if (contact && ir == s->nr && it == itP && iz == izP)
+            m = p->half ? 2 : 6;
+          if (contact && ir == s->nr && it == itP && iz == izQ && iz != izP)
+            m = 2;
           if (p->half && iz == 0) m |= 4;
         }
         s->fixm[n] = m;
@@ -307,6 +367,67 @@ static void build_supports(tpjb_solid *s) {
   }
   s->nU = nU;
   s->st.patch_nodes = np;
+}
+
+/* CONTACT springs (S13b): area shares s_a = int N_a dA / A_patch of the
+ * patch nodes over the back-face element faces wholly in the patch, the
+ * pivot direction d (radial at the pivot; +y in a box) in every node's
+ * frame, and the spring vectors p_a (d on node a's u_r, u_theta). The
+ * arrays are allocated by the caller (ns = patch nodes). */
+static void element_centre(const double Xe[24], double c[3]);
+static void build_springs(tpjb_solid *s) {
+  const tpjb_solid_params *p = &s->p;
+  const double span = s->th[s->nt] - s->th[0];
+  const double tc = s->th[0] + p->pivot_frac * span;
+  const double d[3] = {s->o.box ? 0.0 : cos(tc), s->o.box ? 1.0 : sin(tc), 0.0};
+  double F[9];
+  for (int n = 0; n < s->nn; n++) {
+    node_frame(s, n, F);
+    for (int k = 0; k < 3; k++)
+      s->d_node[3 * n + k] = F[3 * k] * d[0] + F[3 * k + 1] * d[1] +
+                             F[3 * k + 2] * d[2];
+  }
+  double *wa = s->Ttmp; /* scratch, nn */
+  memset(wa, 0, sizeof(double) * (size_t)s->nn);
+  int loc[4], nodes[8];
+  tpjb__hex8_face_nodes(1, loc);
+  double M[16], w[4], nA[12], Y[12], Xe[24], cen[3], A = 0.0;
+  for (int iz = 0; iz < s->nz; iz++)
+    for (int it = 0; it < s->nt; it++) {
+      element_nodes(s, it + s->nt * (s->nr - 1 + s->nr * iz), nodes);
+      int all = 1;
+      for (int a = 0; a < 4; a++) all &= s->patch[nodes[loc[a]]];
+      if (!all) continue;
+      element_coords(s, nodes, Xe);
+      element_centre(Xe, cen);
+      for (int a = 0; a < 4; a++)
+        memcpy(&Y[3 * a], &Xe[3 * loc[a]], 3 * sizeof(double));
+      tpjb__quad4_face(Y, cen, 1.0, M, w, nA);
+      for (int a = 0; a < 4; a++) {
+        wa[nodes[loc[a]]] += w[a];
+        A += w[a];
+      }
+    }
+  int a = 0;
+  for (int n = 0; n < s->nn; n++) {
+    if (!s->patch[n]) continue;
+    s->sp_s[a] = wa[n] / A;
+    for (int k = 0; k < 2; k++) {
+      s->sp_eq[2 * a + k] = s->eq[3 * n + k];
+      s->sp_c[2 * a + k] = s->d_node[3 * n + k];
+    }
+    a++;
+  }
+}
+
+/* p_a^T x */
+static double spring_dot(const tpjb_solid *s, int a, const double *x) {
+  double v = 0.0;
+  for (int k = 0; k < 2; k++) {
+    const int i = s->sp_eq[2 * a + k];
+    if (i >= 0) v += s->sp_c[2 * a + k] * x[i];
+  }
+  return v;
 }
 
 /* ---- sparse pattern and assembly ------------------------------------------ */
@@ -546,6 +667,15 @@ static int assemble_elastic(tpjb_solid *s, tpjb_ctx *ctx) {
         }
       }
   }
+  /* CONTACT: the patch springs K_ref s_a p_a p_a^T (S13b) */
+  for (int a = 0; a < s->ns; a++)
+    for (int k = 0; k < 2; k++)
+      for (int l = 0; l < 2; l++) {
+        const int i = s->sp_eq[2 * a + k], j = s->sp_eq[2 * a + l];
+        if (i < 0 || j < 0 || i > j) continue;
+        Ax[csc_find(Ap, Ai, j, i)] += s->p.support_stiffness * s->sp_s[a] *
+                                      s->sp_c[2 * a + k] * s->sp_c[2 * a + l];
+      }
   /* face cells: pressure loads and w weights */
   int loc[4];
   tpjb__hex8_face_nodes(0, loc);
@@ -752,15 +882,46 @@ static void unknowns_to_nodes(tpjb_solid *s, const double *x) {
 }
 
 /* Full solve of the deformation; w per cell into w. */
+/* CONTACT, the springs at k_cur = K_ref + dk: x <- K^-1 b from
+ * x = K_ref^-1 b by Sherman-Morrison-Woodbury (S13c),
+ * K^-1 = K_ref^-1 - Z (I + dk S G)^-1 dk S P^T K_ref^-1, Z = K_ref^-1 P. */
+static int support_update(tpjb_solid *s, double *x, tpjb_ctx *ctx) {
+  if (s->dk == 0.0) return 0;
+  const int ns = s->ns, nU = s->nU;
+  for (int a = 0; a < ns; a++) s->ys[a] = s->dk * s->sp_s[a] * spring_dot(s, a, x);
+  if (LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', ns, 1, s->Ms, ns, s->ipiv,
+                          s->ys, ns) != 0)
+    return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR, "solid: support update failed");
+  for (int a = 0; a < ns; a++) {
+    const double *z = &s->Zs[(size_t)nU * a], y = s->ys[a];
+    for (int i = 0; i < nU; i++) x[i] -= y * z[i];
+  }
+  return 0;
+}
+
+/* CONTACT: the mean normal displacement of the patch, sum s_a p_a^T x (the
+ * spring deflection), removed from w and the nodal field: it is the
+ * film's pivot deflection (S13b). */
+static void support_remove(tpjb_solid *s, const double *x, double *w) {
+  double dl = 0.0;
+  for (int a = 0; a < s->ns; a++) dl += s->sp_s[a] * spring_dot(s, a, x);
+  s->st.support_deflection = dl;
+  s->st.support_force = s->k_cur * dl;
+  for (int c = 0; c < s->nc; c++) w[c] -= dl * s->d_cell[c];
+  for (int n = 0; n < 3 * s->nn; n++) s->u[n] -= dl * s->d_node[n];
+}
+
 static int deform_full(tpjb_solid *s, const double *p, double T_ref, double *w,
                        tpjb_ctx *ctx) {
   elastic_load(s, p, s->have_T ? s->T : NULL, T_ref, s->fext, s->bU->x);
   int st = solve(s, s->LU, s->bU, &s->xU, &s->yU, &s->eU, ctx);
   if (st) return st;
   s->st.solves++;
-  const double *x = s->xU->x;
+  double *x = s->xU->x;
+  if (s->ns && (st = support_update(s, x, ctx))) return st;
   for (int c = 0; c < s->nc; c++) w[c] = cell_w(s, c, x);
   unknowns_to_nodes(s, x);
+  if (s->ns) support_remove(s, x, w);
   finish_deform(s, w);
   return 0;
 }
@@ -785,6 +946,8 @@ static void deform_modal(tpjb_solid *s, const double *p, double T_ref,
     }
     s->qm[k] = g;
   }
+  if (s->ns && s->dk != 0.0) /* (Phi^T K Phi) q = Phi^T f (S15b) */
+    LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', nm, 1, s->Kr, nm, s->qm, nm);
   for (int c = 0; c < nc; c++) {
     double v = 0.0;
     const double *wm = &s->Wm[(size_t)nm * c];
@@ -799,6 +962,7 @@ static void deform_modal(tpjb_solid *s, const double *p, double T_ref,
     for (int i = 0; i < s->nU; i++) x[i] += qk * ph[i];
   }
   unknowns_to_nodes(s, x);
+  if (s->ns) support_remove(s, x, w);
   finish_deform(s, w);
 }
 
@@ -857,8 +1021,49 @@ static int build_basis(tpjb_solid *s, tpjb_ctx *ctx) {
   int st = 0;
   if (!G || !shape || !Tsh || !f) st = TPJB_ERR_NOMEM;
   int nm = 0;
-  for (int idx = 0; !st && nm < want && idx < 4 * want + 16; idx++) {
+  /* CONTACT: the rigid motions on the springs first (translation along
+   * the pivot direction, tilt, and on a full model pitch, about the pivot
+   * point on the back face), so that the basis follows a change of the
+   * springs' stiffness (S15b) */
+  const int nrig = s->ns ? (s->p.half ? 2 : 3) : 0;
+  const double span = s->th[s->nt] - s->th[0];
+  const double tc = s->th[0] + s->p.pivot_frac * span, rb = s->rr[s->nr];
+  const double xP[3] = {s->o.box ? tc : rb * cos(tc), s->o.box ? rb : rb * sin(tc),
+                        0.0};
+  const double eth[3] = {s->o.box ? 1.0 : -sin(tc), s->o.box ? 0.0 : cos(tc), 0.0};
+  for (int idx = -nrig; !st && nm < want && idx < 4 * want + 16; idx++) {
     candidate cd;
+    if (idx < 0) { /* v = the rigid field, g = K v */
+      double *v = s->bU->x, F[9];
+      for (int n = 0; n < nn; n++) {
+        const double *x = &s->X[3 * n];
+        double uc[3], r[3] = {x[0] - xP[0], x[1] - xP[1], x[2] - xP[2]};
+        if (idx == -nrig) {
+          for (int k = 0; k < 3; k++) uc[k] = s->d_node[3 * n + k];
+        } else {
+          const double *ax = idx == -nrig + 1 ? (const double[3]){0, 0, 1} : eth;
+          uc[0] = ax[1] * r[2] - ax[2] * r[1];
+          uc[1] = ax[2] * r[0] - ax[0] * r[2];
+          uc[2] = ax[0] * r[1] - ax[1] * r[0];
+        }
+        if (idx != -nrig) node_frame(s, n, F);
+        for (int k = 0; k < 3; k++) {
+          const int i = s->eq[3 * n + k];
+          if (i < 0) continue;
+          v[i] = idx == -nrig ? uc[k]
+                              : F[3 * k] * uc[0] + F[3 * k + 1] * uc[1] +
+                                    F[3 * k + 2] * uc[2];
+        }
+      }
+      double one[2] = {1, 0}, zero[2] = {0, 0};
+      if (!cholmod_sdmult(s->KU, 0, one, zero, s->bU, s->xU, &s->cc)) {
+        st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "solid: CHOLMOD product failed");
+        break;
+      }
+      memcpy(f, s->xU->x, sizeof(double) * (size_t)nU);
+      memcpy(s->xU->x, v, sizeof(double) * (size_t)nU);
+      goto orthonormalize;
+    }
     if (!candidate_at(idx, &cd)) break;
     if (cd.kind == 0) {
       face_shape(s, cd.m, cd.n, shape);
@@ -876,6 +1081,7 @@ static int build_basis(tpjb_solid *s, tpjb_ctx *ctx) {
     st = solve(s, s->LU, s->bU, &s->xU, &s->yU, &s->eU, ctx);
     if (st) break;
     s->st.solves++;
+  orthonormalize:;
     double *v = &s->Phi[(size_t)nU * nm], *g = &G[(size_t)nU * nm];
     memcpy(v, s->xU->x, sizeof(double) * (size_t)nU);
     memcpy(g, f, sizeof(double) * (size_t)nU);
@@ -960,7 +1166,8 @@ void tpjb_solid_destroy(tpjb_solid **sp) {
         cholmod_free_dense(d[k], &s->cc);
       cholmod_finish(&s->cc);
     }
-    void *own[] = {s->T, s->Ttmp, s->u, s->uc, s->wf, s->wm, s->qm};
+    void *own[] = {s->T, s->Ttmp, s->u, s->uc, s->wf, s->wm, s->qm,
+                   s->Ms, s->ipiv, s->ys, s->Kr};
     for (size_t k = 0; k < sizeof own / sizeof *own; k++) tpjb_free(ctx, own[k]);
     tpjb_free(ctx, s);
     *sp = NULL;
@@ -980,7 +1187,9 @@ void tpjb_solid_destroy(tpjb_solid **sp) {
   void *arrays[] = {s->th, s->rr, s->zz,  s->X,  s->fixm, s->patch, s->hw,
                     s->qw, s->Cx, s->T,   s->Ttmp, s->eq, s->H,   s->fp,
                     s->wx, s->u,  s->uc,  s->wf, s->wm,  s->Phi,  s->Mp,
-                    s->MT, s->Wm, s->qm};
+                    s->MT, s->Wm, s->qm, s->sp_eq, s->sp_c, s->sp_s,
+                    s->d_node, s->d_cell, s->Zs, s->Gs, s->PPhi, s->Ms,
+                    s->ipiv, s->ys, s->Kr};
   for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++)
     tpjb_free(ctx, arrays[k]);
   tpjb_free(ctx, s);
@@ -1047,6 +1256,30 @@ int tpjb__solid_create_ex(const tpjb_solid_params *p,
   build_mesh(s);
   build_supports(s);
   s->st.dofs_elastic = s->nU;
+  if (p->support == TPJB_SOLID_SUPPORT_CONTACT && !o->fix) {
+    const size_t ns = (size_t)s->st.patch_nodes;
+    s->ns = (int)ns;
+    ALLOC(sp_eq, 2 * ns);
+    ALLOC(sp_c, 2 * ns);
+    ALLOC(sp_s, ns);
+    ALLOC(d_node, 3 * nn);
+    ALLOC(d_cell, nc);
+    ALLOC(Ms, ns * ns);
+    ALLOC(ipiv, ns);
+    ALLOC(ys, ns);
+    if (p->support_variable) {
+      ALLOC(Zs, (size_t)s->nU * ns);
+      ALLOC(Gs, ns * ns);
+    }
+    if (!ok) {
+      tpjb_solid_destroy(&s);
+      return TPJB_ERR_NOMEM;
+    }
+    build_springs(s);
+    s->k_cur = p->support_stiffness;
+    s->dk = 0.0;
+    s->st.support_stiffness = s->k_cur;
+  }
   if (s->nU < 1) {
     tpjb_solid_destroy(&s);
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "solid: every node is fixed");
@@ -1073,6 +1306,17 @@ int tpjb__solid_create_ex(const tpjb_solid_params *p,
   }
   st = assemble_thermal(s, ctx);
   if (!st) st = assemble_elastic(s, ctx);
+  for (int c = 0; c < s->nc && s->ns; c++) { /* w of a unit translation d */
+    const int it = c % s->nt, iz = c / s->nt;
+    int loc[4];
+    tpjb__hex8_face_nodes(0, loc);
+    double v = 0.0;
+    for (int a = 0; a < 4; a++) {
+      const int n = node_id(s, it + (loc[a] & 1), 0, iz + ((loc[a] >> 2) & 1));
+      for (int d = 0; d < 3; d++) v += s->wx[12 * c + 3 * a + d] * s->d_node[3 * n + d];
+    }
+    s->d_cell[c] = v;
+  }
   const double t1 = tpjb_wall_time();
   s->st.time_assembly = t1 - t0;
   if (!st) st = factorize(s, s->KT, &s->LT, "conduction", &s->st.rcond_thermal, ctx);
@@ -1084,6 +1328,22 @@ int tpjb__solid_create_ex(const tpjb_solid_params *p,
     st = solve(s, s->LT, s->bT, &s->xT, &s->yT, &s->eT, ctx);
     if (!st) st = solve(s, s->LU, s->bU, &s->xU, &s->yU, &s->eU, ctx);
   }
+  if (!st && s->Zs) { /* Z = K_ref^-1 P, G = P^T Z (S13c) */
+    const int ns = s->ns, nU = s->nU;
+    double *b = s->bU->x;
+    for (int a = 0; a < ns && !st; a++) {
+      memset(b, 0, sizeof(double) * (size_t)nU);
+      for (int k = 0; k < 2; k++)
+        if (s->sp_eq[2 * a + k] >= 0) b[s->sp_eq[2 * a + k]] = s->sp_c[2 * a + k];
+      st = solve(s, s->LU, s->bU, &s->xU, &s->yU, &s->eU, ctx);
+      if (st) break;
+      s->st.solves++;
+      memcpy(&s->Zs[(size_t)nU * a], s->xU->x, sizeof(double) * (size_t)nU);
+    }
+    for (int a = 0; a < ns && !st; a++)
+      for (int c = 0; c < ns; c++)
+        s->Gs[a + ns * c] = spring_dot(s, a, &s->Zs[(size_t)nU * c]);
+  }
   if (!st && p->reduction == TPJB_SOLID_MODAL) {
     const size_t nm = (size_t)p->n_modes;
     ALLOC(Phi, (size_t)s->nU * nm);
@@ -1094,6 +1354,16 @@ int tpjb__solid_create_ex(const tpjb_solid_params *p,
     const double t2 = tpjb_wall_time();
     st = ok ? build_basis(s, ctx) : TPJB_ERR_NOMEM;
     s->st.time_basis = tpjb_wall_time() - t2;
+    if (!st && s->ns) { /* P^T Phi, and the reduced stiffness's factor */
+      const size_t nmk = (size_t)(s->nm > 0 ? s->nm : 1);
+      ALLOC(PPhi, (size_t)s->ns * nmk);
+      ALLOC(Kr, nmk * nmk);
+      if (!ok) st = TPJB_ERR_NOMEM;
+      for (int k = 0; k < s->nm && !st; k++)
+        for (int a = 0; a < s->ns; a++)
+          s->PPhi[a + (size_t)s->ns * k] =
+              spring_dot(s, a, &s->Phi[(size_t)s->nU * k]);
+    }
   }
 #undef ALLOC
   if (st) {
@@ -1129,6 +1399,8 @@ int tpjb_solid_create_like(const tpjb_solid *proto, tpjb_ctx *ctx,
   s->cc_started = 0;
   s->bT = s->bU = s->xT = s->xU = s->yT = s->yU = s->eT = s->eU = NULL;
   s->T = s->Ttmp = s->u = s->uc = s->wf = s->wm = s->qm = NULL;
+  s->Ms = s->ys = s->Kr = NULL;
+  s->ipiv = NULL;
   const size_t nn = (size_t)s->nn, nc = (size_t)s->nc;
   s->T = tpjb_calloc(ctx, nn, sizeof *s->T);
   s->Ttmp = tpjb_calloc(ctx, nn, sizeof *s->Ttmp);
@@ -1140,6 +1412,17 @@ int tpjb_solid_create_like(const tpjb_solid *proto, tpjb_ctx *ctx,
   int st = 0;
   if (!s->T || !s->Ttmp || !s->u || !s->uc || !s->wf || !s->wm || !s->qm)
     st = TPJB_ERR_NOMEM;
+  if (!st && s->ns) { /* own support state, at the prototype's K_ref */
+    const size_t ns = (size_t)s->ns, nmk = (size_t)(s->nm > 0 ? s->nm : 1);
+    s->Ms = tpjb_calloc(ctx, ns * ns, sizeof *s->Ms);
+    s->ipiv = tpjb_calloc(ctx, ns, sizeof *s->ipiv);
+    s->ys = tpjb_calloc(ctx, ns, sizeof *s->ys);
+    if (proto->Kr) s->Kr = tpjb_calloc(ctx, nmk * nmk, sizeof *s->Kr);
+    if (!s->Ms || !s->ipiv || !s->ys || (proto->Kr && !s->Kr))
+      st = TPJB_ERR_NOMEM;
+    s->k_cur = proto->p.support_stiffness;
+    s->dk = 0.0;
+  }
   if (!st) {
     cholmod_start(&s->cc);
     s->cc_started = 1;
@@ -1166,6 +1449,7 @@ int tpjb_solid_create_like(const tpjb_solid *proto, tpjb_ctx *ctx,
   s->st.rcond_thermal = proto->st.rcond_thermal;
   s->st.rcond_elastic = proto->st.rcond_elastic;
   s->st.nnz_factors = proto->st.nnz_factors;
+  s->st.support_stiffness = s->k_cur;
   s->st.setup_time = tpjb_wall_time() - t0;
   *out = s;
   return 0;
@@ -1206,6 +1490,48 @@ int tpjb_solid_thermal(tpjb_solid *s, const double *q_face, double T_sink,
   return 0;
 }
 
+int tpjb_solid_set_support_stiffness(tpjb_solid *s, double K, tpjb_ctx *ctx) {
+  if (!s) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "solid: NULL argument");
+  if (!s->ns)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "solid: set_support_stiffness needs the CONTACT support");
+  if (!(K > 0.0 && isfinite(K)))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "solid: support stiffness %g N/m must be > 0", K);
+  if (K == s->k_cur) return 0;
+  const double kref = s->p.support_stiffness, dk = K - kref;
+  if (dk != 0.0 && !s->Zs)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "solid: the support stiffness is fixed at %g N/m "
+                      "(support_variable 0)", kref);
+  const int ns = s->ns, nm = s->nm;
+  if (dk != 0.0) { /* M = I + dk S G (S13c), LU */
+    for (int b = 0; b < ns; b++)
+      for (int a = 0; a < ns; a++)
+        s->Ms[a + ns * b] = (a == b) + dk * s->sp_s[a] * s->Gs[a + ns * b];
+    if (LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, ns, ns, s->Ms, ns, s->ipiv) != 0)
+      return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
+                        "solid: the support update to %g N/m is singular", K);
+  }
+  if (dk != 0.0 && s->Kr && nm > 0) { /* Phi^T K Phi = I + dk (P^T Phi)^T S P^T Phi */
+    for (int l = 0; l < nm; l++)
+      for (int k = l; k < nm; k++) {
+        double v = 0.0;
+        for (int a = 0; a < ns; a++)
+          v += s->sp_s[a] * s->PPhi[a + (size_t)ns * k] * s->PPhi[a + (size_t)ns * l];
+        s->Kr[k + (size_t)nm * l] = (k == l) + dk * v;
+      }
+    if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', nm, s->Kr, nm) != 0)
+      return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
+                        "solid: the reduced stiffness at support stiffness "
+                        "%g N/m is not positive definite", K);
+  }
+  s->k_cur = K;
+  s->dk = dk;
+  s->st.support_stiffness = K;
+  return 0;
+}
+
 static int check_deform_args(tpjb_solid *s, const double *p, double T_ref,
                              tpjb_ctx *ctx) {
   if (!s || !p) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "solid: NULL argument");
@@ -1243,6 +1569,11 @@ int tpjb_solid_check_reduction(tpjb_solid *s, const double *p_face,
   }
   s->st.modal_error = wmax > 0.0 ? emax / wmax : emax;
   return 0;
+}
+
+double tpjb_solid_face_cell_area(const tpjb_solid *s, int c) {
+  if (c < 0 || c >= s->nc) return NAN;
+  return s->qw[4 * c] + s->qw[4 * c + 1] + s->qw[4 * c + 2] + s->qw[4 * c + 3];
 }
 
 double tpjb_solid_temperature_at(const tpjb_solid *s, double theta, double r,

@@ -6,3 +6,6 @@ tpjb_test(test_solid_thermal SOURCES test_solid_thermal.c LABELS unit verify
 # ~5 s idle (five MODAL setups of the 40 x 5 x 20 pad): verify only
 tpjb_test(test_solid_pad SOURCES test_solid_pad.c LABELS verify
           DEPS tpjb_solid)
+# pad body on the pivot's contact springs (support CONTACT)
+tpjb_test(test_solid_support SOURCES test_solid_support.c LABELS unit verify
+          DEPS tpjb_solid)
