@@ -941,7 +941,10 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
       pr->T_face_max = -INFINITY;
       for (size_t m = 0; m < nc; m++) {
         wsum += t->w[i][m];
-        if (t->Tface[i][m] > pr->T_face_max) pr->T_face_max = t->Tface[i][m];
+        /* the body's own face temperature of its last solve (as the
+         * sensor's and the VTK body's; the relaxed interface value differs
+         * from it by the outer iteration's tolerance) */
+        if (t->Tnew[i][m] > pr->T_face_max) pr->T_face_max = t->Tnew[i][m];
       }
       wn += (long)nc;
       int ip = (int)(pp->offset * g->nx);
