@@ -45,6 +45,11 @@ struct tpjb_bearing {
   tpjb_ctx *err;                     /* where the current solve reports */
   int half;                          /* pads hold the half z >= 0 */
   long seq_factorizations;           /* of the coarse solves (sequencing) */
+  /* the coarse solution this bearing's cold solve started from (grid
+   * sequencing), kept for the extrapolation of the next finer grid */
+  int seq_ok, seq_nx, seq_nz;
+  double seq_journal[2], seq_q[TPJB_MAX_PADS][3];
+  int seq_frozen[TPJB_MAX_PADS];
   double journal[2];                 /* e_X, e_Y */
   double pad_q[TPJB_MAX_PADS][3];    /* tilt, pivot deflection, pitch */
   /* unknown map */
@@ -1339,6 +1344,7 @@ static int check_state(tpjb_bearing *B, long *evals) {
  * any failure the fine solve simply starts cold. */
 static void sequence_from_coarse(tpjb_bearing *B, tpjb_ctx *ctx) {
   const tpjb_case *c = &B->c;
+  B->seq_ok = 0;
   if (c->mesh.nx < 24 || c->mesh.nz < 12 || (long)c->mesh.nx * c->mesh.nz < 600)
     return;
   tpjb_case cc = *c;
@@ -1356,6 +1362,28 @@ static void sequence_from_coarse(tpjb_bearing *B, tpjb_ctx *ctx) {
     B->journal[1] = Bc->journal[1];
     memcpy(B->pad_q, Bc->pad_q, sizeof B->pad_q);
     memcpy(B->frozen, Bc->frozen, sizeof B->frozen); /* unloaded pads */
+    B->seq_ok = 1;
+    B->seq_nx = cc.mesh.nx;
+    B->seq_nz = cc.mesh.nz;
+    memcpy(B->seq_journal, B->journal, sizeof B->seq_journal);
+    memcpy(B->seq_q, B->pad_q, sizeof B->seq_q);
+    memcpy(B->seq_frozen, B->frozen, sizeof B->seq_frozen);
+    /* Richardson extrapolation (E2): the discretization error of the
+     * state is O(h^2), so when the coarse solve itself started from a
+     * grid coarser by exactly 2 again, q_fine ~ q_c + (q_c - q_cc)/4;
+     * the fine Newton iteration then starts 10 to 100 times closer */
+    if (Bc->seq_ok && 2 * cc.mesh.nx == c->mesh.nx &&
+        2 * cc.mesh.nz == c->mesh.nz && 2 * Bc->seq_nx == cc.mesh.nx &&
+        2 * Bc->seq_nz == cc.mesh.nz) {
+      const double w = 0.25;
+      if (!c->operating.given_position)
+        for (int k = 0; k < 2; k++)
+          B->journal[k] += w * (Bc->journal[k] - Bc->seq_journal[k]);
+      for (int i = 0; i < B->n_pads; i++)
+        if (!Bc->frozen[i] && !Bc->seq_frozen[i])
+          for (int k = 0; k < 3; k++)
+            B->pad_q[i][k] += w * (Bc->pad_q[i][k] - Bc->seq_q[i][k]);
+    }
     B->has_state = 1;
     for (int i = 0; i < B->n_pads; i++) {
       const tpjb_film *ff = tpjb_pad_film(B->pads[i]);
