@@ -79,7 +79,7 @@ int tpjb_reynolds_linear_solver_of_name(const char *name);
  * refactorizations and solves cost less than the multigrid iterations
  * (DTU pads, wall time: 1-2 % slower with multigrid at 3200 cells, 17 %
  * faster at 4608, 2x at 6272; docs/theory/reynolds.md §3.6). */
-#define TPJB_REYNOLDS_MG_AUTO_CELLS 4000
+#define TPJB_REYNOLDS_MG_AUTO_CELLS 3000
 
 typedef struct {
   double p_lead;  /* Pa, Dirichlet at x = 0 (not used when periodic) */
