@@ -230,7 +230,42 @@ static void build_pattern(tpjb_reynolds *r) {
  * meets is an SPD M-matrix on the same pattern, for which the diagonal
  * pivots chosen here stay valid, so solves only refactor (no allocation).
  * KLU allocates through SuiteSparse's allocator, not the context's. */
+/* The arrays of the direct path (CSC pattern and its positions, the
+ * conductances and set of the last factorization), allocated through the
+ * creating context and the pattern built, once; the multigrid path does
+ * not need them (reynolds.md §3.6). */
+static int direct_alloc(tpjb_reynolds *r, tpjb_ctx *ctx) {
+  if (r->pattern_built) return TPJB_SUCCESS;
+  const size_t n = (size_t)r->n, nfx = (size_t)r->nfx, nfz = (size_t)r->nfz;
+  const size_t nnz_max = 5 * n, sd = sizeof(double), si = sizeof(int);
+  struct {
+    void **ptr;
+    size_t count, size;
+  } arr[] = {{(void **)&r->Ap, n + 1, si},      {(void **)&r->Ai, nnz_max, si},
+             {(void **)&r->Ax, nnz_max, sd},    {(void **)&r->pos_diag, n, si},
+             {(void **)&r->posx_lr, nfx, si},   {(void **)&r->posx_rl, nfx, si},
+             {(void **)&r->posz_sn, nfz, si},   {(void **)&r->posz_ns, nfz, si},
+             {(void **)&r->cavf, n, 1},         {(void **)&r->gxf, nfx, sd},
+             {(void **)&r->gzf, nfz, sd}};
+  for (size_t a = 0; a < sizeof arr / sizeof arr[0]; a++) {
+    if (*arr[a].ptr) continue; /* from an earlier attempt */
+    *arr[a].ptr = tpjb_calloc(r->ctx, arr[a].count, arr[a].size);
+    if (!*arr[a].ptr) {
+      if (ctx == r->ctx) return TPJB_ERR_NOMEM; /* recorded by tpjb_calloc */
+      return TPJB_ERROR(ctx, TPJB_ERR_NOMEM,
+                        "reynolds: out of memory for the direct path of the "
+                        "%d x %d grid",
+                        r->grid.nx, r->grid.nz);
+    }
+  }
+  build_pattern(r);
+  r->pattern_built = 1;
+  return TPJB_SUCCESS;
+}
+
 static int direct_setup(tpjb_reynolds *r, tpjb_ctx *ctx) {
+  const int ast = direct_alloc(r, ctx);
+  if (ast) return ast;
   klu_common *cm = &r->common;
   klu_defaults(cm);
   r->symbolic = klu_analyze(r->n, r->Ap, r->Ai, cm);
@@ -299,8 +334,7 @@ int tpjb_reynolds_create(const tpjb_reynolds_grid *grid, tpjb_ctx *ctx,
   r->dz = grid->lz / nz;
   tpjb_reynolds_bc_default(&r->bc);
   const size_t n = (size_t)r->n, nfx = (size_t)r->nfx, nfz = (size_t)r->nfz;
-  const size_t nnz_max = 5 * n;
-  const size_t sd = sizeof(double), si = sizeof(int);
+  const size_t sd = sizeof(double);
 
 #define ALLOC(field, count, size)                                              \
   do {                                                                         \
@@ -325,26 +359,13 @@ int tpjb_reynolds_create(const tpjb_reynolds_grid *grid, tpjb_ctx *ctx,
   ALLOC(qzw, nfz, sd);
   ALLOC(cavw, n, 1);
   ALLOC(cavh, n, 1);
-  ALLOC(Ap, n + 1, si);
-  ALLOC(Ai, nnz_max, si);
-  ALLOC(Ax, nnz_max, sd);
-  ALLOC(pos_diag, n, si);
-  ALLOC(posx_lr, nfx, si);
-  ALLOC(posx_rl, nfx, si);
-  ALLOC(posz_sn, nfz, si);
-  ALLOC(posz_ns, nfz, si);
   ALLOC(bw, n, sd);
-  ALLOC(cavf, n, 1);
-  ALLOC(gxf, nfx, sd);
-  ALLOC(gzf, nfz, sd);
   ALLOC(rr, n, sd);
   ALLOC(zz, n, sd);
   ALLOC(dd, n, sd);
   ALLOC(qq, n, sd);
   ALLOC(cavp, n, 1);
   ALLOC(ppred, n, sd);
-
-  build_pattern(r);
 
   /* The path of auto (reynolds.md §3.6): multigrid from
    * TPJB_REYNOLDS_MG_AUTO_CELLS cells on when the hierarchy is fit; only

@@ -84,7 +84,9 @@ struct tpjb_reynolds {
   int hinted;          /* the next solve starts from cavh */
   int symmetric_z0;    /* z = 0 is a symmetry plane (no flux), not p_side */
 
-  /* 5-point CSC pattern of A (fixed; values change) */
+  /* 5-point CSC pattern of A (fixed; values change); built with the
+   * direct path's structures (direct_setup), not for multigrid alone */
+  int pattern_built;
   int nnz;
   int *Ap, *Ai;           /* n+1, nnz */
   double *Ax;             /* nnz */

@@ -285,10 +285,15 @@ int tpjb__mg_create(int nx, int nz, int periodic, double dx, double dz,
   for (int l = 0; l < nlev; l++) {
     mg_level *M = &mg->L[l];
     const size_t n = (size_t)M->n;
-    ALLOC(M->a, 9 * n, sd);
+    /* level 0 keeps its operator as the caller's five-point arrays (its
+     * stencil is formed on the fly, fine_stencil_at) and takes x, b from
+     * the PCG; only a level-0 coarsest grid needs the 9-point array */
+    if (l > 0 || nlev == 1) {
+      ALLOC(M->a, 9 * n, sd);
+      ALLOC(M->x, n, sd);
+      ALLOC(M->b, n, sd);
+    }
     ALLOC(M->dinv, n, sd);
-    ALLOC(M->x, n, sd);
-    ALLOC(M->b, n, sd);
     ALLOC(M->res, n, sd);
     if (l < nlev - 1) {
       ALLOC(M->xc, 2 * (size_t)M->nx, si);
@@ -361,22 +366,41 @@ void tpjb__mg_level_size(const tpjb__mg *mg, int l, int *nx, int *nz) {
 /* numeric setup (R18, R19)                                                */
 /* ---------------------------------------------------------------------- */
 
-/* Level 0 as a 9-point stencil (corners 0) from cw, cs, d. */
+/* The 9-point stencil (corners 0) of level-0 cell c = (i, j) from cw, cs,
+ * d, into s. */
+static inline void fine_stencil_at(const tpjb__mg *mg, int c, int i, int j,
+                                   double s[9]) {
+  const mg_level *L = &mg->L[0];
+  const int e = col_e(L, i);
+  s[0] = s[2] = s[6] = s[8] = 0.0;
+  s[K_C] = mg->d[c];
+  s[3] = -mg->cw[c]; /* 0 at a Dirichlet end */
+  s[5] = e >= 0 ? -mg->cw[e + L->nx * j] : 0.0;
+  s[1] = -mg->cs[c];
+  s[7] = j < L->nz - 1 ? -mg->cs[c + L->nx] : 0.0;
+}
+
+/* Stencil of cell c = (i, j) of level L: its row of the 9-point array,
+ * or on level 0 (which has none unless it is the coarsest) formed in
+ * buf. */
+static inline const double *stencil_of(const tpjb__mg *mg, const mg_level *L,
+                                       int c, int i, int j, double buf[9]) {
+  if (L->a) return L->a + 9 * c;
+  fine_stencil_at(mg, c, i, j, buf);
+  return buf;
+}
+
+/* Level 0: 1/diagonal (and the 9-point array when level 0 is the
+ * coarsest). */
 static void fine_stencil(tpjb__mg *mg) {
   mg_level *L = &mg->L[0];
   const int nx = L->nx, nz = L->nz;
-  double *a = L->a;
-  memset(a, 0, (size_t)9 * L->n * sizeof(double));
+  for (int c = 0; c < L->n; c++)
+    L->dinv[c] = mg->d[c] > 0.0 ? 1.0 / mg->d[c] : 0.0;
+  if (!L->a) return;
   for (int j = 0; j < nz; j++)
-    for (int i = 0; i < nx; i++) {
-      const int c = i + nx * j, e = col_e(L, i);
-      a[9 * c + K_C] = mg->d[c];
-      a[9 * c + 3] = -mg->cw[c]; /* 0 at a Dirichlet end */
-      if (e >= 0) a[9 * c + 5] = -mg->cw[e + nx * j];
-      a[9 * c + 1] = -mg->cs[c];
-      if (j < nz - 1) a[9 * c + 7] = -mg->cs[c + nx];
-      L->dinv[c] = mg->d[c] > 0.0 ? 1.0 / mg->d[c] : 0.0;
-    }
+    for (int i = 0; i < nx; i++)
+      fine_stencil_at(mg, i + nx * j, i, j, L->a + 9 * (i + nx * j));
 }
 
 /* Interpolation weights of a level from its stencil (R18, Dendy 1982):
@@ -390,14 +414,14 @@ static void fine_stencil(tpjb__mg *mg) {
  * A decoupled (cavitated) row has no off-diagonal entries: its weights
  * are 0, and no neighbour takes a weight from it; a missing side (a
  * Dirichlet end) has no stencil entries, so its weight is 0 too. */
-static void interp_weights(mg_level *L) {
+static void interp_weights(const tpjb__mg *mg, mg_level *L) {
   const int nx = L->nx, nz = L->nz;
-  const double *a = L->a;
+  double buf[9];
   for (int j = 0; j < nz; j++) {
     const int zf = L->fz == 2 && j % 2 == 0;
     for (int i = 0; i < nx; i++) {
       const int xf = L->fx == 2 && i % 2 == 0, c = i + nx * j;
-      const double *s = a + 9 * c;
+      const double *s = stencil_of(mg, L, c, i, j, buf);
       double *w = L->pw + 4 * c;
       w[0] = w[1] = w[2] = w[3] = 0.0;
       if (!xf && !zf) {
@@ -417,7 +441,7 @@ static void interp_weights(mg_level *L) {
   for (int j = 0; j < nz; j += 2)
     for (int i = 0; i < nx; i += 2) { /* F in both: even i and j */
       const int c = i + nx * j;
-      const double *s = a + 9 * c;
+      const double *s = stencil_of(mg, L, c, i, j, buf);
       double *w = L->pw + 4 * c;
       if (!(s[K_C] > 0.0)) continue;
       const int cw = col_w(L, i), ce = col_e(L, i);
@@ -441,7 +465,7 @@ static void interp_weights(mg_level *L) {
  * A_{l+1}(I, .) += P(f, I) t for the parents I of f. Then exact symmetry
  * (the two triangles are accumulated in different orders) and
  * 1/diagonal. */
-static void galerkin(const mg_level *F, mg_level *C) {
+static void galerkin(const tpjb__mg *mg, const mg_level *F, mg_level *C) {
   const int nx = F->nx, nz = F->nz, cnx = C->nx;
   const int *xc = F->xc, *zc = F->zc;
   int slots[4], ns = 0; /* parent slots that can carry a weight */
@@ -454,7 +478,8 @@ static void galerkin(const mg_level *F, mg_level *C) {
     const signed char *relz = F->relz + 6 * j;
     for (int i = 0; i < nx; i++) {
       const int f = i + nx * j;
-      const double *s = F->a + 9 * f;
+      double buf[9];
+      const double *s = stencil_of(mg, F, f, i, j, buf);
       int nb[9];
       if (i > 0 && i < nx - 1 && j > 0 && j < nz - 1)
         for (int k = 0; k < 9; k++)
@@ -510,8 +535,8 @@ static void galerkin(const mg_level *F, mg_level *C) {
 int tpjb__mg_setup(tpjb__mg *mg, tpjb_ctx *ctx) {
   fine_stencil(mg);
   for (int l = 0; l + 1 < mg->nlev; l++) {
-    interp_weights(&mg->L[l]);
-    galerkin(&mg->L[l], &mg->L[l + 1]);
+    interp_weights(mg, &mg->L[l]);
+    galerkin(mg, &mg->L[l], &mg->L[l + 1]);
   }
   /* coarsest: refactor on the fixed pivot sequence, checked (R20) */
   const mg_level *Lc = &mg->L[mg->nlev - 1];
