@@ -77,8 +77,9 @@ int tpjb_reynolds_linear_solver_of_name(const char *name);
 
 /* Cells (nx nz) from which auto takes the multigrid path: below, KLU
  * refactorizations and solves cost less than the multigrid iterations
- * (DTU pads, wall time: 1-2 % slower with multigrid at 3200 cells, 17 %
- * faster at 4608, 2x at 6272; docs/theory/reynolds.md §3.6). */
+ * (DTU static solve with one Newton iteration on the fine grid: on 3200
+ * cells per pad multigrid needs 26 % fewer instructions and 15 % less
+ * wall time; docs/theory/reynolds.md §3.6, §6.2). */
 #define TPJB_REYNOLDS_MG_AUTO_CELLS 3000
 
 typedef struct {
