@@ -2,11 +2,15 @@
  * format: one line per measurement, NAME MEDIAN_S ITERATIONS
  * FACTORIZATIONS DOFS (bench/run gathers them into JSON).
  *
- *   bench_rotor campbell NAME CASE REPEATS N [hd|thd] [sync|mode]
+ *   bench_rotor campbell NAME CASE REPEATS N [hd|thd|case] [sync|mode]
+ *               [NX,NZ,NY]
  *       an N-speed Campbell diagram over the case's speed range, each
  *       tpjb bearing's equilibrium and coefficients recomputed at every
- *       speed (warm-started along speed); iterations: dense eigen-solves;
- *       factorizations: Reynolds factorizations of the bearings
+ *       speed (warm-started along speed), at the bearing case's own level
+ *       (case) or forced to HD or THD, on the bearing case's mesh or the
+ *       one given; iterations: dense eigen-solves; factorizations: Reynolds
+ *       (and KLU energy) factorizations of the bearings; BENCH_VERBOSE=1
+ *       prints the THD iterations per speed on stderr
  *   bench_rotor eig NAME CASE REPEATS
  *       the eigen-solve alone at one speed (coefficients fixed)
  *   bench_rotor unbalance NAME CASE REPEATS N [TABLE]
@@ -51,15 +55,24 @@ int main(int argc, char **argv) {
   if (tpjb_io_rotor_read(source, NULL, 0, rc, ctx)) return fail(ctx);
   const tpjb_io_rotor_analysis *a = &rc->analysis;
   int thd = !strcmp(mode, "campbell") && argc > 6 && !strcmp(argv[6], "thd");
+  int hd = !strcmp(mode, "campbell") && argc > 6 && !strcmp(argv[6], "hd");
   int mfreq = !strcmp(mode, "campbell") && argc > 7 && !strcmp(argv[7], "mode");
   for (int s = 0; s < rc->rotor.n_supports; s++)
-    if (thd && rc->rotor.supports[s].kind == TPJB_SUPPORT_BEARING)
-      rc->rotor.supports[s].bearing.model.level = TPJB_LEVEL_THD;
-  if (getenv("BENCH_MESH"))
+    if ((thd || hd) && rc->rotor.supports[s].kind == TPJB_SUPPORT_BEARING)
+      rc->rotor.supports[s].bearing.model.level =
+          thd ? TPJB_LEVEL_THD : TPJB_LEVEL_HD;
+  if (!strcmp(mode, "campbell") && argc > 8) { /* a bearing mesh */
+    int nx = 0, nz = 0, ny = 0;
+    if (sscanf(argv[8], "%d,%d,%d", &nx, &nz, &ny) != 3 || nx < 2 || nz < 1 ||
+        ny < 1) {
+      fprintf(stderr, "bench_rotor: mesh %s: expected NX,NZ,NY\n", argv[8]);
+      return 2;
+    }
     for (int s = 0; s < rc->rotor.n_supports; s++) {
       tpjb_mesh_params *m = &rc->rotor.supports[s].bearing.mesh;
-      sscanf(getenv("BENCH_MESH"), "%d,%d,%d", &m->nx, &m->nz, &m->ny);
+      m->nx = nx, m->nz = nz, m->ny = ny;
     }
+  }
   double lo = a->speeds[0], hi = a->speeds[a->n_speeds - 1];
   double *t = malloc(sizeof(double) * (size_t)reps);
   long iters = 0, facts = 0;
@@ -88,12 +101,13 @@ int main(int argc, char **argv) {
         double W = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
         if (tpjb_rotor_set_speed(r, W, ctx)) return fail(ctx);
         facts += bearing_factorizations(r);
-        if (getenv("BENCH_VERBOSE")) {
+        if (getenv("BENCH_VERBOSE")) { /* outer iterations per speed */
           const tpjb_bearing_result *b0 = tpjb_rotor_bearing_result(r, 0);
-          const tpjb_dyncoef_full *c0 = tpjb_rotor_bearing_full(r, 0);
-          fprintf(stderr, "W %g thd_it %d fact %ld efact %ld coef_fact %ld t %g\n", W*30/3.14159265, b0->thd_iterations, b0->factorizations, b0->energy_factorizations, c0->factorizations, tpjb_wall_time()-t0);
-          for (int q = 0; q < b0->thd_iterations && q < 64; q++) fprintf(stderr, " %.2e", b0->thd_history[q]);
-          fprintf(stderr, "\n");
+          if (b0)
+            fprintf(stderr, "%s: %.0f rpm: %d THD iterations, %ld + %ld "
+                    "factorizations\n", name, W * 30.0 / 3.14159265358979,
+                    b0->thd_iterations, b0->factorizations,
+                    b0->energy_factorizations);
         }
         if (tpjb_rotor_modes_compute(r, &ep, md, NULL, ctx)) return fail(ctx);
         iters += md->eig_solves;
