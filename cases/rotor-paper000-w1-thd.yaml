@@ -4,20 +4,11 @@
 # two five-pad bearings at model.level thd (film energy equation, groove
 # mixing, adiabatic journal), their coefficients recomputed at every
 # speed. Bearing mesh for rotor work: 30 x 10 cells per pad and 10 layers
-# across the film, against the 60 x 20 x 20 of florence-five-pad: the
-# bearing coefficients differ by 2.5 % (Kxx at 8000 rpm) and the damped
-# natural frequencies of the Campbell diagram by less than 0.5 % (see
-# docs/theory/rotor.md R19), at an eighth of the cost.
+# across the film, against the 60 x 20 x 20 of florence-five-pad: on this
+# rotor's Campbell diagram the lightly damped modes' frequencies differ by
+# 0.04 % (median; at most 1.5 %) and their log decrements by 2.5 % (at most
+# 4 %), at a fifth of the cost (docs/theory/rotor.md, Supports).
 #
-# The rotor of paper 000 (Giannetti et al. 2022, section 11, Tables 1-2;
-# model.md 9.2): its shaft profile is not published, so this is a
-# documented stepped rotor of the published mass (450 kg) and length
-# (2.5 m) with 140 mm journals (the bearing radius is 70 mm), on two of
-# the five-pad bearings of cases/florence-five-pad.yaml. Paper 000 gives
-# the distance from the NDE to the centre of mass of the overhung disc:
-# 215 mm (W3, no disc), 249 mm (W2, 10 kg), 301 mm (W1, 20 kg); it is read
-# here as measured from the NDE bearing centre, the disc bolted to the
-# shaft end (offset of its centre of mass beyond the end).
 # Run: tpjb rotor rotor-paper000-w1-thd [-o DIR] [--json]
 name: Paper 000 rotor W1 (20 kg disc at 301 mm), THD bearings
 rotor:

@@ -297,6 +297,48 @@ static void test_not_converged(void) {
   tpjb_bearing_destroy(&b);
 }
 
+/* 9. Continuation in speed (thd.md §1): a bearing solved at 8000 and 9000
+ * rpm starts its 10000 rpm solve from the secant extrapolation of the two;
+ * it converges to the answer of a cold solve at 10000 rpm (within the
+ * outer tolerance: the iteration stops when its last change is 1e-5 of
+ * the rise, and with a contraction of 0.3-0.5 per iteration what is left
+ * is about as large again, so 1e-4 of the rise has a margin of 5-10) in
+ * fewer outer iterations than a plain warm start (a bearing that went
+ * 8000 -> 10000 rpm directly has one point of history only). */
+static void test_continuation(void) {
+  const char *sets[] = {"model.level=thd"};
+  tpjb_case c;
+  load(&c, "florence-five-pad", sets, 1);
+  tpjb_bearing_result cold, cont, warm;
+  c.operating.speed = 10000.0 * TPJB_PI / 30.0;
+  CHECK_STATUS(solve(&c, &cold), 0);
+  tpjb_bearing *b = NULL, *b2 = NULL;
+  CHECK_STATUS(tpjb_bearing_create(&c, ctx, &b), 0);
+  CHECK_STATUS(tpjb_bearing_create(&c, ctx, &b2), 0);
+  const double rpm[] = {8000.0, 9000.0, 10000.0};
+  for (int k = 0; k < 3; k++) {
+    tpjb_operating op = c.operating;
+    op.speed = rpm[k] * TPJB_PI / 30.0;
+    CHECK_STATUS(tpjb_bearing_set_operating(b, &op, ctx), 0);
+    CHECK_STATUS(tpjb_bearing_solve_static(b, ctx, &cont), 0);
+    if (k == 1) continue; /* b2: 8000 then 10000 rpm */
+    CHECK_STATUS(tpjb_bearing_set_operating(b2, &op, ctx), 0);
+    CHECK_STATUS(tpjb_bearing_solve_static(b2, ctx, &warm), 0);
+  }
+  const double rise = cold.T_max - cold.T_supply;
+  printf("continuation: 10000 rpm in %d outer iterations (extrapolated), %d "
+         "(warm from 8000 rpm), %d (cold); T_max %.6f / %.6f C, h_min "
+         "%.6f / %.6f um\n", cont.thd_iterations, warm.thd_iterations,
+         cold.thd_iterations, cont.T_max - 273.15, cold.T_max - 273.15,
+         1e6 * cont.h_min, 1e6 * cold.h_min);
+  CHECK_CLOSE(cont.T_max, cold.T_max, 0, 1e-4 * rise);
+  CHECK_CLOSE(cont.T_journal, cold.T_journal, 0, 1e-4 * rise);
+  CHECK_CLOSE(cont.h_min, cold.h_min, 1e-5, 0);
+  CHECK(cont.thd_iterations < warm.thd_iterations);
+  tpjb_bearing_destroy(&b);
+  tpjb_bearing_destroy(&b2);
+}
+
 int main(void) {
   if (tpjb_ctx_create(NULL, &ctx)) return 1;
   test_supply_law();
@@ -307,6 +349,7 @@ int main(void) {
   test_trends();
   test_mixing();
   test_not_converged();
+  test_continuation();
   tpjb_ctx_destroy(&ctx);
   return test_report("verify_thd");
 }
