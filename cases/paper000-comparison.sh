@@ -18,14 +18,18 @@ mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 {
-  echo "speed_rpm,clearance_change_m,hot_clearance_m,journal_growth_m,h_min_m,T_max_C"
+  echo "speed_rpm,converged,clearance_change_m,hot_clearance_m,journal_growth_m,h_min_m,T_max_C"
   for rpm in 8000 10000 12000 14000 16000 18000 20000; do
-    "$tpjb" run florence-five-pad-tehd --set operating.speed="$rpm rpm" --json > "$tmp/s.json"
+    # exit 3: not converged (16000 and 18000 rpm, docs/theory/tehd.md
+    # section 4): the row is written, with converged = false
+    rc=0
+    "$tpjb" run florence-five-pad-tehd --set operating.speed="$rpm rpm" --json > "$tmp/s.json" 2> "$tmp/err" || rc=$?
+    if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then cat "$tmp/err" >&2; exit "$rc"; fi
     python3 - "$tmp/s.json" "$rpm" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 t = d["tehd"]
-print(f'{sys.argv[2]},{t["clearance_change_m"]:.6e},{t["hot_clearance_m"]:.6e},'
+print(f'{sys.argv[2]},{str(d["converged"]).lower()},{t["clearance_change_m"]:.6e},{t["hot_clearance_m"]:.6e},'
       f'{t["journal_growth_m"]:.6e},{d["h_min_m"]:.6e},{d["T_max_C"]:.4f}')
 PY
   done

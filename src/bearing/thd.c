@@ -12,6 +12,7 @@
  * solver.thd_tol times the film's temperature rise. */
 #include <lapacke.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "bearing_impl.h"
@@ -876,6 +877,19 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
   }
   if (it > sp->thd_max_iter) it = sp->thd_max_iter;
   if (converged && !t->tehd) history_push(t, &c->operating);
+  if (st == TPJB_ERR_NO_SOLUTION && t->tehd && t->stage2 && adiabatic &&
+      c->tehd.journal_thermal) { /* say why (tehd.md §4) */
+    char msg[700];
+    snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(ctx));
+    TPJB_ERROR(ctx, st,
+               "%s; the journal's thermal growth closed the film (journal "
+               "%.1f C, growth %.3g um): with an adiabatic journal this "
+               "bearing has no steady state (thermal runaway, "
+               "docs/theory/tehd.md section 4); give the journal's "
+               "temperature (operating.journal_temperature) or set "
+               "tehd.journal.thermal_growth: false",
+               msg, t->T_journal - 273.15, 1e6 * t->growth_journal);
+  }
   /* results: the mechanical ones are in res from the last solve */
   const double w = half ? 2.0 : 1.0;
   res->thd_iterations = it;
