@@ -169,6 +169,17 @@ static int pic_end(pic *p, tpjb_ctx *ctx) {
 
 /* ---- helpers ---------------------------------------------------------------- */
 
+/* A legend's line sample from x0 to x1 at height y in colour c (width 2),
+ * leaving width 1 and colour 1 (black). */
+static void legend_swatch(double x0, double x1, double y, int c) {
+  PLFLT lx[2] = {x0, x1}, ly[2] = {y, y};
+  plcol0(c);
+  plwidth(2.0);
+  plline(2, lx, ly);
+  plwidth(1.0);
+  plcol0(1);
+}
+
 static void range_of(const double *v, size_t n, double *lo, double *hi) {
   *lo = INFINITY;
   *hi = -INFINITY;
@@ -451,12 +462,7 @@ static int draw_midplane(const tpjb__results *r, const char *ext,
   int n = r->n_pads;
   for (int i = 0; i < n && i < 16; i++) {
     double y = 0.95 - 0.05 * i;
-    PLFLT lx[2] = {0.02, 0.25}, ly[2] = {y, y};
-    plcol0(2 + i % 14);
-    plwidth(2.0);
-    plline(2, lx, ly);
-    plwidth(1.0);
-    plcol0(1);
+    legend_swatch(0.02, 0.25, y, 2 + i % 14);
     char lab[16];
     snprintf(lab, sizeof lab, "pad %d", i + 1);
     plptex(0.3, y, 1, 0, 0, lab);
@@ -647,12 +653,7 @@ static void table_legend(const tpjb__sweep_table *t, const double vp[4],
   plschr(0, 0.6);
   for (int g = 0; g < ng && g < 12; g++) {
     double y = 0.97 - 0.075 * g;
-    PLFLT lx[2] = {0.02, 0.18}, ly[2] = {y, y};
-    plcol0(2 + g % 14);
-    plwidth(2.0);
-    plline(2, lx, ly);
-    plwidth(1.0);
-    plcol0(1);
+    legend_swatch(0.02, 0.18, y, 2 + g % 14);
     char lab[96];
     tpjb__sweep_group_label(t, g, lab, sizeof lab);
     plptex(0.22, y, 1, 0, 0, lab);

@@ -295,6 +295,21 @@ static int has_file(const char *dir, const char *name) {
   return access(path, F_OK) == 0;
 }
 
+/* DIR/NAME's named columns as numbers (csv_numbers) and, when whirl is
+ * not NULL, its whirl column (csv_whirl); *rows its data rows. */
+static int read_numbers(const char *dir, const char *name,
+                        const char *const *h, int n, double **v, int **whirl,
+                        int *rows, tpjb_ctx *ctx) {
+  csv_t t;
+  int st = csv_read(dir, name, &t, ctx);
+  if (st) return st;
+  st = csv_numbers(&t, h, n, v, ctx);
+  if (!st && whirl) st = csv_whirl(&t, "whirl", whirl, ctx);
+  *rows = t.rows;
+  csv_free(&t);
+  return st;
+}
+
 static int rfolder_read(const char *dir, rfolder *f, tpjb_ctx *ctx) {
   memset(f, 0, sizeof *f);
   if (strlen(dir) >= sizeof f->dir - 64)
@@ -329,10 +344,8 @@ static int rfolder_read(const char *dir, rfolder *f, tpjb_ctx *ctx) {
   {
     static const char *const h[] = {"node", "z_m", "outer_diameter_m",
                                     "x_static_m", "y_static_m"};
-    if ((st = csv_read(dir, "rotor_nodes.csv", &t, ctx))) goto fail;
-    st = csv_numbers(&t, h, NODE_COLS, &f->nodes, ctx);
-    f->nn = t.rows;
-    csv_free(&t);
+    st = read_numbers(dir, "rotor_nodes.csv", h, NODE_COLS, &f->nodes, NULL,
+                      &f->nn, ctx);
     if (st) goto fail;
     if (f->nn < 2) {
       st = TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s/rotor_nodes.csv: %d nodes, expected at least 2",
@@ -342,11 +355,8 @@ static int rfolder_read(const char *dir, rfolder *f, tpjb_ctx *ctx) {
   }
   if (has_file(dir, "campbell.csv")) {
     static const char *const h[] = {"speed_rpm", "mode", "damped_frequency_rpm", "log_dec"};
-    if ((st = csv_read(dir, "campbell.csv", &t, ctx))) goto fail;
-    st = csv_numbers(&t, h, CB_COLS, &f->cb, ctx);
-    if (!st) st = csv_whirl(&t, "whirl", &f->cbw, ctx);
-    f->ncb = t.rows;
-    csv_free(&t);
+    st = read_numbers(dir, "campbell.csv", h, CB_COLS, &f->cb, &f->cbw, &f->ncb,
+                      ctx);
     if (st) goto fail;
   }
   if (has_file(dir, "critical_map.csv")) {
@@ -374,21 +384,16 @@ static int rfolder_read(const char *dir, rfolder *f, tpjb_ctx *ctx) {
   if (has_file(dir, "mode_shapes.csv")) {
     static const char *const h[] = {"speed_rpm", "mode", "node", "z_m",
                                     "x_re",      "x_im", "y_re", "y_im"};
-    if ((st = csv_read(dir, "mode_shapes.csv", &t, ctx))) goto fail;
-    st = csv_numbers(&t, h, MS_COLS, &f->ms, ctx);
-    f->nms = t.rows;
-    csv_free(&t);
+    st = read_numbers(dir, "mode_shapes.csv", h, MS_COLS, &f->ms, NULL, &f->nms,
+                      ctx);
     if (st) goto fail;
   }
   if (has_file(dir, "unbalance_response.csv")) {
     static const char *const h[] = {"speed_rpm", "node", "z_m", "amp_x_m",
                                     "phase_x_deg", "amp_y_m", "phase_y_deg",
                                     "major_m", "minor_m", "angle_deg"};
-    if ((st = csv_read(dir, "unbalance_response.csv", &t, ctx))) goto fail;
-    st = csv_numbers(&t, h, UR_COLS, &f->ur, ctx);
-    if (!st) st = csv_whirl(&t, "whirl", &f->urw, ctx);
-    f->nur = t.rows;
-    csv_free(&t);
+    st = read_numbers(dir, "unbalance_response.csv", h, UR_COLS, &f->ur, &f->urw,
+                      &f->nur, ctx);
     if (st) goto fail;
   }
   return TPJB_SUCCESS;
@@ -492,6 +497,26 @@ static void page_title(const char *what, const char *name) {
   plschr(0, strlen(t) > 72 ? 0.85 : 1.0);
   plptex(0.5, 0.965, 1, 0, 0.5, t);
   plschr(0, 0.9);
+}
+
+/* A centred note across the bottom of the page at height y (page
+ * coordinates), characters scaled by size. */
+static void page_note(double y, double size, const char *text) {
+  plvpor(0, 1, 0, 1);
+  plwind(0, 1, 0, 1);
+  plschr(0, size);
+  plcol0(C_BLACK);
+  plptex(0.5, y, 1, 0, 0.5, text);
+  plschr(0, 0.9);
+}
+
+/* Out of memory while drawing: free the buffers, drop the picture. */
+static int pic_nomem(tpjb__pic *p, void *a, void *b, tpjb_ctx *ctx) {
+  free(a);
+  free(b);
+  plend();
+  unlink(p->tmp);
+  return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "plots: out of memory");
 }
 
 /* The finite range of column c of a row-major table (rows x stride). */
@@ -1074,13 +1099,7 @@ static int draw_critical_map(const rfolder *f, const char *ext, tpjb_ctx *ctx) {
   pllab("support stiffness (N/m)", "critical speed (rpm)", "");
   PLFLT *x = malloc(sizeof *x * (size_t)(f->nmap + f->nbc + 1));
   PLFLT *y = malloc(sizeof *y * (size_t)(f->nmap + f->nbc + 1));
-  if (!x || !y) {
-    free(x);
-    free(y);
-    plend();
-    unlink(p.tmp);
-    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "plots: out of memory");
-  }
+  if (!x || !y) return pic_nomem(&p, x, y, ctx);
   for (int m = 1; m <= f->map_modes; m++) {
     int n = 0;
     for (int i = 0; i < f->nmap; i++)
@@ -1312,14 +1331,9 @@ static int draw_shapes_page(const rfolder *f, int page, const char *ext,
     int last_in_col = k + cols >= m;
     shape_panel(f, s, mode[a + k], row[a + k], x0, x1, y0, y1, last_in_col);
   }
-  plvpor(0, 1, 0, 1);
-  plwind(0, 1, 0, 1);
-  plschr(0, 0.6);
-  plcol0(C_BLACK);
-  plptex(0.5, 0.012, 1, 0, 0.5,
-         "orbit semi-major axis along the shaft, normalized to 1, signed by the phase "
-         "of the dominant whirl (blue forward, red backward, green mixed)");
-  plschr(0, 0.9);
+  page_note(0.012, 0.6,
+            "orbit semi-major axis along the shaft, normalized to 1, signed by the phase "
+            "of the dominant whirl (blue forward, red backward, green mixed)");
   return tpjb__pic_end(&p, ctx);
 }
 
@@ -1359,13 +1373,7 @@ static int draw_bode(const rfolder *f, int nd, const int *rows, int n,
   int st = pic_open(&p, f->dir, name, ext, ctx);
   if (st) return st;
   PLFLT *x = malloc(sizeof *x * (size_t)(n + 1)), *y = malloc(sizeof *y * (size_t)(n + 1));
-  if (!x || !y) {
-    free(x);
-    free(y);
-    plend();
-    unlink(p.tmp);
-    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "plots: out of memory");
-  }
+  if (!x || !y) return pic_nomem(&p, x, y, ctx);
   pladv(0);
   snprintf(what, sizeof what, "Unbalance response at node %d (z = %.3f m)", nd,
            UR(f, rows[0], UR_Z));
@@ -1434,13 +1442,7 @@ static int draw_bode(const rfolder *f, int nd, const int *rows, int n,
   /* phase, unwrapped along speed */
   double pa = INFINITY, pb = -INFINITY;
   double *ph = malloc(sizeof *ph * (size_t)(n + 1) * 2);
-  if (!ph) {
-    free(x);
-    free(y);
-    plend();
-    unlink(p.tmp);
-    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "plots: out of memory");
-  }
+  if (!ph) return pic_nomem(&p, x, y, ctx);
   for (int q = 0; q < 2; q++) {
     int ca = q == 0 ? UR_AX : UR_AY, cp = q == 0 ? UR_PX : UR_PY;
     double prev = NAN, shift = 0;
@@ -1674,14 +1676,9 @@ static int draw_orbits(const rfolder *f, int nd, const int *rows, int n,
     double y1 = (nrows == 1 ? 0.82 : 0.86) - r * h, y0 = y1 - h + 0.10;
     orbit_panel(f, sel[k], x0, x1, y0, y1);
   }
-  plvpor(0, 1, 0, 1);
-  plwind(0, 1, 0, 1);
-  plschr(0, 0.62);
-  plcol0(C_BLACK);
-  plptex(0.5, 0.02, 1, 0, 0.5,
-         "x horizontal, y up, µm; dot: position at t = 0 (unbalance phase reference); "
-         "arrow: direction of travel; dashed: major axis; a, b: semi-axes");
-  plschr(0, 0.9);
+  page_note(0.02, 0.62,
+            "x horizontal, y up, µm; dot: position at t = 0 (unbalance phase reference); "
+            "arrow: direction of travel; dashed: major axis; a, b: semi-axes");
   return tpjb__pic_end(&p, ctx);
 }
 
