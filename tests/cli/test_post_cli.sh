@@ -7,23 +7,7 @@ set -u
 TPJB=$1
 HERE=$(cd "$(dirname "$0")" && pwd)
 CHECK="python3 $HERE/post_check.py"
-# ASan builds: leaks of fontconfig/libltdl (PLplot's cairo driver) and
-# OpenMPI are not ours
-export LSAN_OPTIONS="suppressions=$HERE/lsan-post.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-fails=0 checks=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad() { fails=$((fails + 1)); echo "FAIL $*"; }
-check() { # NAME EXPECTED_EXIT(S: "3|4") COMMAND...
-  local name=$1 want=$2; shift 2
-  checks=$((checks + 1))
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  if ! [[ "$got" =~ ^($want)$ ]]; then
-    bad "$name: exit $got, expected $want"; sed 's/^/  stderr: /' "$tmp/err" | head -5
-  fi
-}
-py() { checks=$((checks + 1)); $CHECK "$@" || fails=$((fails + 1)); }
+. "$HERE/post_lib.sh"
 MESH=(--set mesh.circumferential=24 --set mesh.axial=12)
 
 # ---- plots: HD five pads and THD two pads; redraw from the saved folder

@@ -13,21 +13,7 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 PYDEB=python3
 [ -x /usr/bin/python3 ] && PYDEB=/usr/bin/python3
 CHECK="$PYDEB $HERE/post_check.py"
-export LSAN_OPTIONS="suppressions=$HERE/lsan-post.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-fails=0 checks=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad() { fails=$((fails + 1)); echo "FAIL $*"; }
-check() { # NAME EXPECTED_EXIT(S: "3|4") COMMAND...
-  local name=$1 want=$2; shift 2
-  checks=$((checks + 1))
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  if ! [[ "$got" =~ ^($want)$ ]]; then
-    bad "$name: exit $got, expected $want"; sed 's/^/  stderr: /' "$tmp/err" | head -5
-  fi
-}
-py() { checks=$((checks + 1)); $CHECK "$@" || fails=$((fails + 1)); }
+. "$HERE/post_lib.sh"
 for m in h5py vtk; do
   $PYDEB -c "import $m" 2>/dev/null || bad "$PYDEB cannot import $m (bash scripts/setup installs python3-h5py, python3-vtk9)"
 done

@@ -4,25 +4,11 @@
  * (docs/theory/solid.md §8-§9). */
 #include <stdlib.h>
 
+#include "five_pad.h"
 #include "solid/solid_internal.h"
 #include "test.h"
 
 static tpjb_ctx *ctx;
-
-static void pad_params(tpjb_solid_params *p) {
-  tpjb_solid_params_default(p);
-  p->R_face = 0.070124;
-  p->thickness = 0.019;
-  p->arc = 56.3 * TPJB_PI / 180.0;
-  p->length = 0.056;
-  p->half = 1;
-  p->n_theta = 40;
-  p->n_r = 5;
-  p->n_z = 10;
-  p->pivot_frac = 0.5;
-  p->patch_theta = 2.0 * TPJB_PI / 180.0;
-  p->patch_z = 0.01;
-}
 
 /* ---- 1. exact thermal bending ------------------------------------------
  * A temperature linear in the Cartesian coordinates, T = T_ref + theta(x),
@@ -55,7 +41,7 @@ static void exact_u(const double *x, const double g[3], double th0,
 static void test_thermal_bending_exact(int nt, int nr, double *err,
                                        double *crown, double *crown_exact) {
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   p.n_theta = nt;
   p.n_r = nr;
   sup_ctx sc = {nt, nr};
@@ -133,7 +119,7 @@ static void test_thermal_bending(void) {
    * curvature change alpha dT / t seen from the pivot (thin-beam limit
    * -(alpha dT/t) R^2 (1 - cos(arc/2))) */
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   const double Rf = p.R_face, Rb = Rf + p.thickness;
   const double beam = -(1 - cos(0.5 * p.arc)) * 0.5 * (Rb * Rb + Rf * Rf) *
                       p.body.alpha * 20.0 / p.thickness;
@@ -158,7 +144,7 @@ static void test_thermal_bending(void) {
 static void test_patch_crowning(double t, int nt, int nr, double *crown,
                                 double *ref) {
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   p.thickness = t;
   p.length = 2 * t;
   p.n_z = 2;
@@ -235,7 +221,7 @@ static void film_loads(const tpjb_solid_params *p, double *pr, double *q) {
 static double modal_error(int n_modes, int pressure, int thermal,
                           int balanced, double *wmax) {
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   p.n_z = 20;
   if (balanced) { /* pivot under the pressure centre: no moment on the patch */
     double *pr = malloc(sizeof(double) * 800), *q = malloc(sizeof(double) * 800);
@@ -295,7 +281,7 @@ static void test_modal(void) {
 static void test_create_like(void) {
   for (int red = 0; red < 2; red++) {
     tpjb_solid_params p;
-    pad_params(&p);
+    five_pad_params(&p);
     p.reduction = red ? TPJB_SOLID_MODAL : TPJB_SOLID_FULL;
     tpjb_solid *a = NULL, *b = NULL, *c = NULL;
     CHECK_STATUS(tpjb_solid_create(&p, ctx, &a), 0);

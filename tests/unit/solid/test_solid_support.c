@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "five_pad.h"
 #include "solid/solid_internal.h"
 #include "test.h"
 
@@ -86,21 +87,6 @@ static void test_block(void) {
 }
 
 /* ---- 2-4. a five-pad pad on its pivot -------------------------------- */
-static void pad_params(tpjb_solid_params *p) {
-  tpjb_solid_params_default(p);
-  p->R_face = 0.070124;
-  p->thickness = 0.019;
-  p->arc = 56.3 * TPJB_PI / 180.0;
-  p->length = 0.056;
-  p->half = 1;
-  p->n_theta = 40;
-  p->n_r = 5;
-  p->n_z = 10;
-  p->pivot_frac = 0.5;
-  p->patch_theta = 2.0 * TPJB_PI / 180.0;
-  p->patch_z = 0.01;
-}
-
 /* Radial resultant along the pivot direction of a uniform pressure on the
  * polygonal face (flat chord facets of width 2 R sin(dtheta/2)): the
  * reference of the spring force. */
@@ -125,7 +111,7 @@ static double radial_resultant(const tpjb_solid_params *p, double P) {
  * stiffness changed by the update (2 K, 0.3 K): F/K again. */
 static void test_rigid_block(void) {
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   p.body.E *= 1e4;
   p.support = TPJB_SOLID_SUPPORT_CONTACT;
   p.support_stiffness = 1e8;
@@ -177,7 +163,7 @@ static void pressure_field(const tpjb_solid_params *p, double *pr) {
 
 static void test_update(void) {
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   p.support = TPJB_SOLID_SUPPORT_CONTACT;
   p.support_stiffness = 1e8;
   p.support_variable = 1;
@@ -229,7 +215,7 @@ static void test_update(void) {
  * rigid patch. */
 static void test_soft_support(void) {
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   const int nc = p.n_theta * p.n_z;
   double *pr = malloc(sizeof(double) * nc);
   for (int c = 0; c < nc; c++) pr[c] = 2e6;
@@ -271,7 +257,7 @@ static void test_soft_support(void) {
  * displacement against the full solve at the new stiffness. */
 static void test_modal(void) {
   tpjb_solid_params p;
-  pad_params(&p);
+  five_pad_params(&p);
   p.support = TPJB_SOLID_SUPPORT_CONTACT;
   p.support_stiffness = 1e8;
   p.support_variable = 1;

@@ -4,6 +4,7 @@
  * and point temperatures, the capacity matrix (docs/theory/solid.md §7). */
 #include <stdlib.h>
 
+#include "five_pad.h"
 #include "solid/solid_internal.h"
 #include "test.h"
 
@@ -114,16 +115,7 @@ static void test_annulus(void) {
 
 /* The five-pad pad of paper 000 (half model, patch 7 x 3 back-face nodes). */
 static void pad_params(tpjb_solid_params *p) {
-  tpjb_solid_params_default(p);
-  p->R_face = 0.070124;
-  p->thickness = 0.019;
-  p->arc = 56.3 * TPJB_PI / 180.0;
-  p->length = 0.056;
-  p->half = 1;
-  p->n_theta = 40;
-  p->n_r = 5;
-  p->n_z = 10;
-  p->pivot_frac = 0.5;
+  five_pad_params(p);
   p->patch_theta = 3.2 * p->arc / 40; /* columns 17..23 */
   p->patch_z = 2.5 * 0.028 / 10;      /* rows 0..2 */
 }
