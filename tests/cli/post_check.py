@@ -106,6 +106,21 @@ def png_stats(path):
     return w, h, len(colours), background
 
 
+def check_svg(p, min_paths, root_tag=True):
+    """An SVG plot: XML (with an <svg> root when root_tag) of at least
+    min_paths path elements (not blank)."""
+    try:
+        root = ET.parse(p).getroot()
+    except ET.ParseError as e:
+        fail("%s: not XML: %s" % (p, e))
+        return
+    if root_tag and not root.tag.endswith("svg"):
+        fail("%s: root element %s" % (p, root.tag))
+    paths = [e for e in root.iter() if e.tag.endswith("path")]
+    if len(paths) < min_paths:
+        fail("%s: only %d path elements (blank?)" % (p, len(paths)))
+
+
 def check_png(path, w=None, h=None):
     try:
         pw, ph, ncol, bg = png_stats(path)
@@ -136,16 +151,7 @@ def plots(d, w, h):
             if ext == "png":
                 check_png(p, w, h)
             else:
-                try:
-                    root = ET.parse(p).getroot()
-                except ET.ParseError as e:
-                    fail("%s: not XML: %s" % (p, e))
-                    continue
-                if not root.tag.endswith("svg"):
-                    fail("%s: root element %s" % (p, root.tag))
-                paths = [e for e in root.iter() if e.tag.endswith("path")]
-                if len(paths) < 20:
-                    fail("%s: only %d path elements (blank?)" % (p, len(paths)))
+                check_svg(p, 20)
     left = [f for f in os.listdir(os.path.join(d, "plots")) if ".tmp" in f]
     if left:
         fail("temporary files left in plots/: %s" % left)
@@ -373,14 +379,7 @@ def coeff_plots(d, w, h, speed, freq):
             elif ext == "png":
                 check_png(p, w, h)
             else:
-                try:
-                    root = ET.parse(p).getroot()
-                except ET.ParseError as e:
-                    fail("%s: not XML: %s" % (p, e))
-                    continue
-                paths = [e for e in root.iter() if e.tag.endswith("path")]
-                if len(paths) < 40:
-                    fail("%s: only %d path elements (blank?)" % (p, len(paths)))
+                check_svg(p, 40, root_tag=False)
 
 
 def vtk_tehd(d, radial):
