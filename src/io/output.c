@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "tpjb/io.h"
+#include "post_impl.h"
 
 #define RAD2DEG (180.0 / TPJB_PI)
 #define K2C(T) ((T)-273.15)
@@ -338,18 +339,6 @@ void tpjb_io_summary_print(FILE *out, const tpjb_case *c,
   }
 }
 
-static int ensure_dir(const char *dir, tpjb_ctx *ctx) {
-  struct stat sb;
-  if (stat(dir, &sb) == 0) {
-    if (S_ISDIR(sb.st_mode)) return TPJB_SUCCESS;
-    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: exists and is not a folder", dir);
-  }
-  if (mkdir(dir, 0755) != 0 && errno != EEXIST)
-    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot create folder: %s", dir,
-                      strerror(errno));
-  return TPJB_SUCCESS;
-}
-
 /* A growing text buffer for CSV output. */
 typedef struct {
   char *s;
@@ -383,7 +372,7 @@ static void buf_printf(buf_t *b, const char *fmt, ...) {
 int tpjb_io_write_results(const char *dir, const tpjb_case *c,
                           const tpjb_bearing *b, const tpjb_bearing_result *r,
                           tpjb_ctx *ctx) {
-  int st = ensure_dir(dir, ctx);
+  int st = tpjb__ensure_dir(dir, ctx);
   if (st) return st;
   size_t dl = strlen(dir) + 32;
   char *path = malloc(dl);

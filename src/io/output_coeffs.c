@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "tpjb/io.h"
+#include "post_impl.h"
 
 #define RAD2DEG (180.0 / TPJB_PI)
 #define HZ(w) ((w) / (2.0 * TPJB_PI))
@@ -219,61 +220,13 @@ void tpjb_io_coeffs_print(FILE *out, const tpjb_io_coeffs *d) {
 
 /* ---- files ---------------------------------------------------------- */
 
-static int make_dir(const char *dir, tpjb_ctx *ctx) {
-  struct stat sb;
-  if (stat(dir, &sb) == 0)
-    return S_ISDIR(sb.st_mode) ? TPJB_SUCCESS
-                               : TPJB_ERROR(ctx, TPJB_ERR_IO,
-                                            "%s: exists and is not a folder", dir);
-  if (mkdir(dir, 0755) != 0 && errno != EEXIST)
-    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot create folder: %s", dir,
-                      strerror(errno));
-  return TPJB_SUCCESS;
-}
-
-/* A text built in memory (open_memstream), then written atomically. */
-typedef struct {
-  char *s;
-  size_t n;
-  FILE *f;
-} text_t;
-
-static int text_open(text_t *t, tpjb_ctx *ctx) {
-  t->s = NULL;
-  t->n = 0;
-  t->f = open_memstream(&t->s, &t->n);
-  return t->f ? TPJB_SUCCESS : TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
-}
-
-static int text_write(text_t *t, const char *dir, const char *name, tpjb_ctx *ctx) {
-  int failed = ferror(t->f);
-  if (fclose(t->f) != 0) failed = 1;
-  int st;
-  if (failed) {
-    st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s/%s: out of memory", dir, name);
-  } else {
-    size_t pl = strlen(dir) + strlen(name) + 2;
-    char *path = malloc(pl);
-    if (!path) {
-      st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
-    } else {
-      snprintf(path, pl, "%s/%s", dir, name);
-      st = tpjb_io_write_atomic(path, t->s ? t->s : "", t->n, ctx);
-      free(path);
-    }
-  }
-  free(t->s);
-  t->s = NULL;
-  return st;
-}
-
 static int write_string(const char *dir, const char *name, char *js, tpjb_ctx *ctx) {
   if (!js) return TPJB_ERR_NOMEM;
-  text_t t;
-  int st = text_open(&t, ctx);
+  tpjb__mtext t;
+  int st = tpjb__mtext_open(&t, ctx);
   if (st == 0) {
     fprintf(t.f, "%s\n", js);
-    st = text_write(&t, dir, name, ctx);
+    st = tpjb__mtext_write(&t, dir, name, ctx);
   }
   free(js);
   return st;
@@ -300,8 +253,8 @@ static const char *const reduced_header =
 static int write_matrix_csv(const char *dir, const char *name,
                             const tpjb_dyncoef_full *f, const double *a,
                             tpjb_ctx *ctx) {
-  text_t t;
-  int st = text_open(&t, ctx);
+  tpjb__mtext t;
+  int st = tpjb__mtext_open(&t, ctx);
   if (st) return st;
   fprintf(t.f, "dof");
   for (int j = 0; j < f->n; j++) fprintf(t.f, ",%s", f->name[j]);
@@ -311,33 +264,33 @@ static int write_matrix_csv(const char *dir, const char *name,
     for (int j = 0; j < f->n; j++) csv_num(t.f, "%.12g", a[i * f->n + j], 1);
     fprintf(t.f, "\n");
   }
-  return text_write(&t, dir, name, ctx);
+  return tpjb__mtext_write(&t, dir, name, ctx);
 }
 
 int tpjb_io_write_coeffs(const char *dir, const tpjb_io_coeffs *d,
                          tpjb_ctx *ctx) {
-  int st = make_dir(dir, ctx);
+  int st = tpjb__ensure_dir(dir, ctx);
   if (st) return st;
   st = write_string(dir, "summary.json", tpjb_io_coeffs_json(d, ctx), ctx);
   const tpjb_io_coeff_point *p = &d->point;
   if (st == 0 && p->full) {
-    text_t t;
-    st = text_open(&t, ctx);
+    tpjb__mtext t;
+    st = tpjb__mtext_open(&t, ctx);
     if (st == 0) {
       fprintf(t.f, "%s\n", reduced_header);
       for (int k = 0; k < p->n_red; k++) {
         csv_reduced_row(t.f, &p->red[k], p->speed);
         fprintf(t.f, "\n");
       }
-      st = text_write(&t, dir, "coefficients.csv", ctx);
+      st = tpjb__mtext_write(&t, dir, "coefficients.csv", ctx);
     }
     if (st == 0) st = write_matrix_csv(dir, "coefficients_K.csv", p->full, p->full->K, ctx);
     if (st == 0) st = write_matrix_csv(dir, "coefficients_C.csv", p->full, p->full->C, ctx);
     if (st == 0) st = write_matrix_csv(dir, "coefficients_M.csv", p->full, p->full->M, ctx);
   }
   if (st == 0 && d->n_speeds > 0) {
-    text_t t;
-    st = text_open(&t, ctx);
+    tpjb__mtext t;
+    st = tpjb__mtext_open(&t, ctx);
     if (st == 0) {
       fprintf(t.f, "speed_hz,speed_rpm,converged,eccentricity_ratio,"
                    "attitude_angle_deg,e_x_m,e_y_m,%s\n", reduced_header);
@@ -355,7 +308,7 @@ int tpjb_io_write_coeffs(const char *dir, const tpjb_io_coeffs *d,
           fprintf(t.f, "\n");
         }
       }
-      st = text_write(&t, dir, "speed_table.csv", ctx);
+      st = tpjb__mtext_write(&t, dir, "speed_table.csv", ctx);
     }
   }
   return st;
@@ -529,12 +482,12 @@ void tpjb_io_stability_print(FILE *out, const tpjb_io_stability *d) {
 
 int tpjb_io_write_stability(const char *dir, const tpjb_io_stability *d,
                             tpjb_ctx *ctx) {
-  int st = make_dir(dir, ctx);
+  int st = tpjb__ensure_dir(dir, ctx);
   if (st) return st;
   st = write_string(dir, "summary.json", tpjb_io_stability_json(d, ctx), ctx);
   if (st == 0 && d->modes) {
-    text_t t;
-    st = text_open(&t, ctx);
+    tpjb__mtext t;
+    st = tpjb__mtext_open(&t, ctx);
     if (st) return st;
     fprintf(t.f, "mode,eigenvalue_real_1_s,damped_frequency_hz,log_dec,"
                  "damping_ratio,journal_fraction,whirl,rotor_mode\n");
@@ -544,7 +497,7 @@ int tpjb_io_write_stability(const char *dir, const tpjb_io_stability *d,
               m->frequency_hz, m->log_dec, m->damping_ratio, m->journal_fraction,
               whirl_name(m->whirl), k == d->modes->rotor_mode);
     }
-    st = text_write(&t, dir, "modes.csv", ctx);
+    st = tpjb__mtext_write(&t, dir, "modes.csv", ctx);
   }
   return st;
 }

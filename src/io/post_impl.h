@@ -5,6 +5,7 @@
 
 #include <jansson.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "tpjb/io.h"
 
@@ -26,6 +27,17 @@ void tpjb__sbuf_free(tpjb__sbuf *b);
 /* Write the buffer to path whole or not at all; out of memory earlier is
  * reported here. */
 int tpjb__sbuf_write(tpjb__sbuf *b, const char *path, tpjb_ctx *ctx);
+
+/* A text written through a FILE (open_memstream), then to DIR/NAME whole
+ * or not at all; _write closes and frees it in every case. */
+typedef struct {
+  char *s;
+  size_t n;
+  FILE *f;
+} tpjb__mtext;
+int tpjb__mtext_open(tpjb__mtext *t, tpjb_ctx *ctx);
+int tpjb__mtext_write(tpjb__mtext *t, const char *dir, const char *name,
+                      tpjb_ctx *ctx);
 
 /* Create a folder when missing (its parent must exist). */
 int tpjb__ensure_dir(const char *dir, tpjb_ctx *ctx);

@@ -71,6 +71,31 @@ int tpjb__sbuf_write(tpjb__sbuf *b, const char *path, tpjb_ctx *ctx) {
   return tpjb_io_write_atomic(path, b->s ? b->s : "", b->n, ctx);
 }
 
+int tpjb__mtext_open(tpjb__mtext *t, tpjb_ctx *ctx) {
+  t->s = NULL;
+  t->n = 0;
+  t->f = open_memstream(&t->s, &t->n);
+  return t->f ? TPJB_SUCCESS : TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
+}
+
+int tpjb__mtext_write(tpjb__mtext *t, const char *dir, const char *name,
+                      tpjb_ctx *ctx) {
+  int failed = ferror(t->f);
+  if (fclose(t->f) != 0) failed = 1;
+  int st;
+  char path[4096];
+  if (failed) {
+    st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s/%s: out of memory", dir, name);
+  } else if ((size_t)snprintf(path, sizeof path, "%s/%s", dir, name) >= sizeof path) {
+    st = TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: path too long", dir);
+  } else {
+    st = tpjb_io_write_atomic(path, t->s ? t->s : "", t->n, ctx);
+  }
+  free(t->s);
+  t->s = NULL;
+  return st;
+}
+
 int tpjb__ensure_dir(const char *dir, tpjb_ctx *ctx) {
   struct stat sb;
   if (stat(dir, &sb) == 0) {

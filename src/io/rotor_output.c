@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 
 #include "io_impl.h"
+#include "post_impl.h"
 
 #define RPM(w) ((w) * 30.0 / TPJB_PI)
 
@@ -295,22 +296,6 @@ void tpjb_io_rotor_print(FILE *out, const tpjb_io_rotor_results *d) {
 
 /* ---- files ---------------------------------------------------------------- */
 
-static int make_dir(const char *dir, tpjb_ctx *ctx) {
-  struct stat sb;
-  if (stat(dir, &sb) == 0)
-    return S_ISDIR(sb.st_mode) ? TPJB_SUCCESS
-                               : TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: exists and is not a folder", dir);
-  if (mkdir(dir, 0755) != 0 && errno != EEXIST)
-    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot create folder: %s", dir, strerror(errno));
-  return TPJB_SUCCESS;
-}
-
-typedef struct {
-  char *s;
-  size_t n;
-  FILE *f;
-} text_t;
-
 /* fprintf for the CSV rows, with a non-finite number (a %e, %f or %g
  * conversion) written as an empty field, never "nan" (output.md). The
  * conversions used: %d, %s and the floating ones, with flags, width and
@@ -352,48 +337,24 @@ static void csv_printf(FILE *f, const char *fmt, ...) {
   va_end(ap);
 }
 
-static int text_open(text_t *t, tpjb_ctx *ctx) {
-  t->s = NULL;
-  t->n = 0;
-  t->f = open_memstream(&t->s, &t->n);
-  return t->f ? TPJB_SUCCESS : TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
-}
-
-static int text_write(text_t *t, const char *dir, const char *name, tpjb_ctx *ctx) {
-  int failed = ferror(t->f);
-  if (fclose(t->f) != 0) failed = 1;
-  int st;
-  char path[4096];
-  if (failed) {
-    st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s/%s: out of memory", dir, name);
-  } else if ((size_t)snprintf(path, sizeof path, "%s/%s", dir, name) >= sizeof path) {
-    st = TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: path too long", dir);
-  } else {
-    st = tpjb_io_write_atomic(path, t->s ? t->s : "", t->n, ctx);
-  }
-  free(t->s);
-  t->s = NULL;
-  return st;
-}
-
 int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ctx *ctx) {
-  int st = make_dir(dir, ctx);
+  int st = tpjb__ensure_dir(dir, ctx);
   if (st) return st;
   const tpjb_rotor *r = d->rotor;
   const tpjb_rotor_params *p = tpjb_rotor_get_params(r);
   const int nn = tpjb_rotor_n_nodes(r), ns = p->n_supports;
-  text_t t;
+  tpjb__mtext t;
   /* summary.json */
   char *js = tpjb_io_rotor_json(d, ctx);
   if (!js) return TPJB_ERR_NOMEM;
-  if ((st = text_open(&t, ctx)) == 0) {
+  if ((st = tpjb__mtext_open(&t, ctx)) == 0) {
     fprintf(t.f, "%s\n", js);
-    st = text_write(&t, dir, "summary.json", ctx);
+    st = tpjb__mtext_write(&t, dir, "summary.json", ctx);
   }
   free(js);
   if (st) return st;
   /* rotor_nodes.csv: the mesh and the static deflection */
-  if ((st = text_open(&t, ctx))) return st;
+  if ((st = tpjb__mtext_open(&t, ctx))) return st;
   fprintf(t.f, "node,z_m,outer_diameter_m,x_static_m,y_static_m\n");
   for (int i = 0; i < nn; i++) {
     double z = tpjb_rotor_node_z(r, i), a = 0.0, Do = 0.0;
@@ -407,17 +368,17 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
     csv_printf(t.f, "%d,%.9g,%.9g,%.9g,%.9g\n", i, z, Do,
             d->u_static ? d->u_static[4 * i] : 0.0, d->u_static ? d->u_static[4 * i + 1] : 0.0);
   }
-  if ((st = text_write(&t, dir, "rotor_nodes.csv", ctx))) return st;
+  if ((st = tpjb__mtext_write(&t, dir, "rotor_nodes.csv", ctx))) return st;
   if (d->st) {
-    if ((st = text_open(&t, ctx))) return st;
+    if ((st = tpjb__mtext_open(&t, ctx))) return st;
     fprintf(t.f, "bearing,z_m,load_x_N,load_y_N,journal_x_m,journal_y_m\n");
     for (int s = 0; s < ns; s++)
       csv_printf(t.f, "\"%s\",%.9g,%.9g,%.9g,%.9g,%.9g\n", p->supports[s].name, p->supports[s].at,
               d->st->load[s][0], d->st->load[s][1], d->st->journal[s][0], d->st->journal[s][1]);
-    if ((st = text_write(&t, dir, "static.csv", ctx))) return st;
+    if ((st = tpjb__mtext_write(&t, dir, "static.csv", ctx))) return st;
   }
   if (d->n_map) {
-    if ((st = text_open(&t, ctx))) return st;
+    if ((st = tpjb__mtext_open(&t, ctx))) return st;
     fprintf(t.f, "stiffness_N_per_m");
     for (int k = 0; k < d->map_modes; k++) fprintf(t.f, ",mode%d_rpm", k + 1);
     fprintf(t.f, "\n");
@@ -427,10 +388,10 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
         csv_printf(t.f, ",%.9g", RPM(d->map_crit[(size_t)i * d->map_modes + k]));
       fprintf(t.f, "\n");
     }
-    if ((st = text_write(&t, dir, "critical_map.csv", ctx))) return st;
+    if ((st = tpjb__mtext_write(&t, dir, "critical_map.csv", ctx))) return st;
   }
   if (d->n_campbell) {
-    if ((st = text_open(&t, ctx))) return st;
+    if ((st = tpjb__mtext_open(&t, ctx))) return st;
     fprintf(t.f, "speed_rpm,mode,natural_frequency_rad_s,damped_frequency_rad_s,damped_frequency_rpm,"
                  "log_dec,damping_ratio,whirl,forward_fraction,bearing_frequency_rad_s,iterations\n");
     for (int i = 0; i < d->n_campbell; i++) {
@@ -443,9 +404,9 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
                 q->bearing_frequency, q->iterations);
       }
     }
-    if ((st = text_write(&t, dir, "campbell.csv", ctx))) return st;
+    if ((st = tpjb__mtext_write(&t, dir, "campbell.csv", ctx))) return st;
     if (d->shapes) {
-      if ((st = text_open(&t, ctx))) return st;
+      if ((st = tpjb__mtext_open(&t, ctx))) return st;
       fprintf(t.f, "speed_rpm,mode,node,z_m,x_re,x_im,y_re,y_im\n");
       int nm_max = d->rc->analysis.n_modes;
       for (int i = 0; i < d->n_campbell; i++)
@@ -455,10 +416,10 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
             csv_printf(t.f, "%.9g,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g\n", RPM(d->campbell[i].speed), k + 1,
                     j, tpjb_rotor_node_z(r, j), q[0], q[1], q[2], q[3]);
           }
-      if ((st = text_write(&t, dir, "mode_shapes.csv", ctx))) return st;
+      if ((st = tpjb__mtext_write(&t, dir, "mode_shapes.csv", ctx))) return st;
     }
     if (d->sync_K) {
-      if ((st = text_open(&t, ctx))) return st;
+      if ((st = tpjb__mtext_open(&t, ctx))) return st;
       fprintf(t.f, "speed_rpm,bearing,Kxx,Kxy,Kyx,Kyy,Cxx,Cxy,Cyx,Cyy\n");
       for (int i = 0; i < d->n_campbell; i++)
         for (int s = 0; s < ns; s++) {
@@ -468,11 +429,11 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
                   RPM(d->campbell[i].speed), p->supports[s].name, K[0], K[1], K[2], K[3], C[0],
                   C[1], C[2], C[3]);
         }
-      if ((st = text_write(&t, dir, "bearing_coefficients.csv", ctx))) return st;
+      if ((st = tpjb__mtext_write(&t, dir, "bearing_coefficients.csv", ctx))) return st;
     }
   }
   if (d->n_unb) {
-    if ((st = text_open(&t, ctx))) return st;
+    if ((st = tpjb__mtext_open(&t, ctx))) return st;
     fprintf(t.f, "speed_rpm,node,z_m,amp_x_m,phase_x_deg,amp_y_m,phase_y_deg,major_m,minor_m,"
                  "angle_deg,whirl\n");
     for (int j = 0; j < d->n_response; j++)
@@ -484,7 +445,7 @@ int tpjb_io_write_rotor(const char *dir, const tpjb_io_rotor_results *d, tpjb_ct
                 ob.phase_x * 180 / TPJB_PI, ob.amp_y, ob.phase_y * 180 / TPJB_PI, ob.major,
                 ob.minor, ob.angle * 180 / TPJB_PI, ob.forward ? "forward" : "backward");
       }
-    if ((st = text_write(&t, dir, "unbalance_response.csv", ctx))) return st;
+    if ((st = tpjb__mtext_write(&t, dir, "unbalance_response.csv", ctx))) return st;
   }
   return TPJB_SUCCESS;
 }
