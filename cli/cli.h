@@ -66,6 +66,12 @@ typedef struct {
 int cli_common_arg(cli_args *o, int argc, char **argv, int *a);
 /* The value of option argv[*a] (advances *a), or NULL with the message. */
 const char *cli_value(const char *cmd, int argc, char **argv, int *a);
+/* Read the case o->source (the default case when NULL) with o's
+ * overrides, its output section into oo when not NULL, and create its
+ * bearing; problems are printed ("tpjb CMD: ..."). Returns EXIT_OK or the
+ * exit code of the failure. */
+int cli_case_open(const cli_args *o, tpjb_case *c, tpjb_io_output *oo,
+                  tpjb_bearing **b, tpjb_ctx *ctx);
 /* Print "tpjb CMD: unknown option ..." and return EXIT_USAGE. */
 int cli_unknown_option(const char *cmd, const char *opt);
 

@@ -40,3 +40,21 @@ int cli_unknown_option(const char *cmd, const char *opt) {
           opt, cmd);
   return EXIT_USAGE;
 }
+
+int cli_case_open(const cli_args *o, tpjb_case *c, tpjb_io_output *oo,
+                  tpjb_bearing **b, tpjb_ctx *ctx) {
+  const char *source = o->source ? o->source : TPJB_IO_DEFAULT_CASE;
+  const char *const *sets = o->sets;
+  int st = oo ? tpjb_io_case_read_output(source, sets, o->n_sets, c, oo, ctx)
+              : tpjb_io_case_read(source, sets, o->n_sets, c, ctx);
+  if (st < 0) { /* the message names file, line, key */
+    fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
+    return cli_exit_code(st);
+  }
+  st = tpjb_bearing_create(c, ctx, b);
+  if (st < 0) {
+    fprintf(stderr, "tpjb %s: %s\n", o->cmd, tpjb_ctx_message(ctx));
+    return cli_exit_code(st);
+  }
+  return EXIT_OK;
+}

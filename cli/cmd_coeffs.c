@@ -50,8 +50,8 @@ static int worse(int a, int b) {
 }
 
 int cmd_coeffs(int argc, char **argv) {
-  const char *source = NULL, *outdir = NULL, *freq_text = "1x", *speeds_text = NULL;
-  int json = 0, n_sets = 0, rc = EXIT_OK, massless = 0, plots = 0;
+  const char *outdir = NULL, *freq_text = "1x", *speeds_text = NULL;
+  int json = 0, rc = EXIT_OK, massless = 0, plots = 0;
   tpjb_io_output oo = {TPJB_FORMAT_CSV, 0, 0, 0};
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
   double freq[CLI_MAX_LIST], speeds[CLI_MAX_LIST];
@@ -89,10 +89,8 @@ int cmd_coeffs(int argc, char **argv) {
       return EXIT_USAGE;
     }
   }
-  source = o.source;
   outdir = o.outdir;
   json = o.json;
-  n_sets = o.n_sets;
   rc = cli_parse_list("--freq", freq_text, 1, freq, ratio, CLI_MAX_LIST, &nf);
   if (rc == EXIT_OK && speeds_text)
     rc = cli_parse_list("--speeds", speeds_text, 0, speeds, NULL, CLI_MAX_LIST, &ns);
@@ -100,7 +98,6 @@ int cmd_coeffs(int argc, char **argv) {
     free(sets);
     return rc;
   }
-  if (!source) source = TPJB_IO_DEFAULT_CASE;
   if (plots && !outdir) {
     fprintf(stderr, "tpjb coeffs: --plots needs -o DIR\n");
     free(sets);
@@ -124,20 +121,12 @@ int cmd_coeffs(int argc, char **argv) {
   tpjb_dyncoef_params dp;
   tpjb_dyncoef_params_default(&dp);
   dp.pad_inertia = !massless;
-  int st = (c && res && full && red && sres && sfull && sred && rows)
-               ? tpjb_io_case_read_output(source, sets, n_sets, c, &oo, ctx)
-               : TPJB_ERR_NOMEM;
-  if (st < 0) {
-    fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
-    rc = cli_exit_code(st);
+  int st = TPJB_SUCCESS;
+  if (!(c && res && full && red && sres && sfull && sred && rows)) {
+    rc = EXIT_INTERNAL;
     goto done;
   }
-  st = tpjb_bearing_create(c, ctx, &b);
-  if (st < 0) {
-    fprintf(stderr, "tpjb coeffs: %s\n", tpjb_ctx_message(ctx));
-    rc = cli_exit_code(st);
-    goto done;
-  }
+  if ((rc = cli_case_open(&o, c, &oo, &b, ctx)) != EXIT_OK) goto done;
   tpjb_io_coeffs doc;
   memset(&doc, 0, sizeof doc);
   doc.c = c;

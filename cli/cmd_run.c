@@ -21,8 +21,8 @@ static void run_usage(FILE *out) {
 }
 
 int cmd_run(int argc, char **argv) {
-  const char *source = NULL, *outdir = NULL;
-  int json = 0, n_sets = 0, rc = EXIT_OK;
+  const char *outdir = NULL;
+  int json = 0, rc = EXIT_OK;
   tpjb_io_output oo = {TPJB_FORMAT_CSV, 0, 0, 0}, flags = oo; /* issue 6 */
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
   if (!sets) return EXIT_INTERNAL;
@@ -54,11 +54,8 @@ int cmd_run(int argc, char **argv) {
       return cli_unknown_option("run", s);
     }
   }
-  source = o.source;
   outdir = o.outdir;
   json = o.json;
-  n_sets = o.n_sets;
-  if (!source) source = TPJB_IO_DEFAULT_CASE;
   if (!outdir && (flags.plots || flags.vtk || flags.report || flags.format)) {
     fprintf(stderr, "tpjb run: --plots, --vtk, --report, --hdf5 and --all need -o DIR\n");
     free(sets);
@@ -72,20 +69,12 @@ int cmd_run(int argc, char **argv) {
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing_result *res = calloc(1, sizeof *res);
   tpjb_bearing *b = NULL;
-  int st = (c && res) ? tpjb_io_case_read_output(source, sets, n_sets, c, &oo, ctx)
-                      : TPJB_ERR_NOMEM;
-  if (st < 0) {
-    fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
-    rc = cli_exit_code(st);
+  if (!c || !res) {
+    rc = EXIT_INTERNAL;
     goto done;
   }
-  st = tpjb_bearing_create(c, ctx, &b);
-  if (st < 0) {
-    fprintf(stderr, "tpjb run: %s\n", tpjb_ctx_message(ctx));
-    rc = cli_exit_code(st);
-    goto done;
-  }
-  st = tpjb_bearing_solve_static(b, ctx, res);
+  if ((rc = cli_case_open(&o, c, &oo, &b, ctx)) != EXIT_OK) goto done;
+  int st = tpjb_bearing_solve_static(b, ctx, res);
   if (st < 0 && st != TPJB_ERR_NOT_CONVERGED) {
     fprintf(stderr, "tpjb run: %s: %s\n", tpjb_strerror(st), tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);
