@@ -3,6 +3,7 @@
  * trends on the five-pad bearing (figs. 13-16). Element-level tests are in
  * tests/unit/solid. */
 #include <stdlib.h>
+#include <string.h>
 
 #include "test.h"
 #include "verify_io.h"
@@ -92,12 +93,51 @@ static void test_trends(const tpjb_bearing_result *te8) {
   CHECK(te8->p_max > hde.p_max);
 }
 
+/* 5. The journal's thermal growth with an adiabatic journal has no steady
+ * state on this case (docs/theory/tehd.md §4): with the growth on and the
+ * journal temperature given (the loop open), the film's net heat into the
+ * journal is positive at 50 C and larger at 70 C (the growth thins the
+ * film faster than the hotter journal takes up less heat), while without
+ * the growth it changes sign between them (the adiabatic root, 64.9 C).
+ * The adiabatic solve with the growth ends in a closed film, and says
+ * why. */
+static void test_runaway(void) {
+  tpjb_case c;
+  tpjb_bearing_result r50, r70, n50, n70, ra;
+  const char *g50[] = {"tehd.journal.thermal_growth=true",
+                       "operating.journal_temperature=50 degC"};
+  const char *g70[] = {"tehd.journal.thermal_growth=true",
+                       "operating.journal_temperature=70 degC"};
+  load(&c, "florence-five-pad-tehd", g50, 2);
+  CHECK_STATUS(solve(&c, &r50), 0);
+  load(&c, "florence-five-pad-tehd", g70, 2);
+  CHECK_STATUS(solve(&c, &r70), 0);
+  load(&c, "florence-five-pad-tehd", g50 + 1, 1);
+  CHECK_STATUS(solve(&c, &n50), 0);
+  load(&c, "florence-five-pad-tehd", g70 + 1, 1);
+  CHECK_STATUS(solve(&c, &n70), 0);
+  printf("heat into the journal with / without the growth: %.4g / %.4g W at "
+         "50 C, %.4g / %.4g W at 70 C\n", r50.heat_journal, n50.heat_journal,
+         r70.heat_journal, n70.heat_journal);
+  CHECK(r50.heat_journal > 0.0);
+  CHECK(r70.heat_journal > r50.heat_journal);
+  CHECK(n50.heat_journal > 0.0 && n70.heat_journal < 0.0);
+  load(&c, "florence-five-pad-tehd", g50, 1);
+  tpjb_bearing *b = NULL;
+  CHECK_STATUS(tpjb_bearing_create(&c, ctx, &b), 0);
+  CHECK_STATUS(tpjb_bearing_solve_static(b, ctx, &ra), TPJB_ERR_NO_SOLUTION);
+  CHECK(strstr(tpjb_ctx_message(ctx), "thermal runaway") != NULL);
+  tpjb_ctx_clear(ctx);
+  tpjb_bearing_destroy(&b);
+}
+
 int main(void) {
   if (tpjb_ctx_create(NULL, &ctx)) return 1;
   tpjb_bearing_result full;
   test_heat_balance(&full);
   test_reduction(&full);
   test_trends(&full);
+  test_runaway();
   tpjb_ctx_destroy(&ctx);
   return test_report("verify_tehd");
 }
