@@ -18,10 +18,12 @@ mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 {
-  echo "speed_rpm,converged,clearance_change_m,hot_clearance_m,journal_growth_m,h_min_m,T_max_C"
+  echo "speed_rpm,converged,clearance_change_m,hot_clearance_m,journal_growth_m,h_min_m,T_max_C,pinned_cells"
   for rpm in 8000 10000 12000 14000 16000 18000 20000; do
-    # exit 3: not converged (16000 and 18000 rpm, docs/theory/tehd.md
-    # section 4): the row is written, with converged = false
+    # exit 3: not converged: the row is still written, with
+    # converged = false (every speed converges; pinned_cells counts the
+    # degenerate cavitation cells held by the outer iteration,
+    # docs/theory/thd.md section 1.2)
     rc=0
     "$tpjb" run florence-five-pad-tehd --set operating.speed="$rpm rpm" --json > "$tmp/s.json" 2> "$tmp/err" || rc=$?
     if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then cat "$tmp/err" >&2; exit "$rc"; fi
@@ -30,7 +32,8 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 t = d["tehd"]
 print(f'{sys.argv[2]},{str(d["converged"]).lower()},{t["clearance_change_m"]:.6e},{t["hot_clearance_m"]:.6e},'
-      f'{t["journal_growth_m"]:.6e},{d["h_min_m"]:.6e},{d["T_max_C"]:.4f}')
+      f'{t["journal_growth_m"]:.6e},{d["h_min_m"]:.6e},{d["T_max_C"]:.4f},'
+      f'{sum(p["pinned_cells"] for p in d["pads"])}')
 PY
   done
 } > "$tmp/clearance.csv"

@@ -219,6 +219,11 @@ typedef struct {
   double flow_lead, flow_trail, flow_side; /* m^3/s, in / out / out */
   double flow_side_minus, flow_side_plus;   /* m^3/s out at z = -L/2, +L/2 */
   int n_cavitated;        /* cells at the cavitation pressure */
+  int n_pinned;           /* THD/TEHD: of those, degenerate cells held
+                             cavitated by the outer iteration's guard
+                             (docs/theory/thd.md §1.2) */
+  double pinned_pressure; /* Pa, the most pressure such a cell misses
+                             (tpjb_reynolds_stats.pinned_pressure) */
   int unloaded;           /* 1: no pressure above the groove pressure */
   int unstable;           /* 1: loaded, but its tilt equilibrium is unstable
                              (dQ_TILT/dtilt >= 0), or held unloaded where

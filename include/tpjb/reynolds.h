@@ -163,7 +163,18 @@ typedef struct {
                                finished with monotone set updates */
   double dual_violation;    /* last solve: max over cavitated cells of
                                -r_c / (a_cc p_scale), >= 0; at most r_tol
-                               unless a cycle was broken */
+                               unless a cycle was broken or cells are
+                               pinned */
+  /* cells held cavitated by the caller (tpjb_reynolds_pin_cavitated,
+   * docs/theory/reynolds.md §3.8) */
+  int n_pinned;             /* last solve: pinned cells */
+  double pinned_pressure;   /* last solve: max over pinned cells of
+                               -r_c / a_cc, Pa, >= 0: the pressure a pinned
+                               cell misses (one Jacobi step; 0 when every
+                               pinned cell would stay cavitated); at most
+                               1e-3 of the largest |p - p_cav|: a cell
+                               missing more is released (not degenerate) */
+  long pins_released;       /* such releases since create */
 } tpjb_reynolds_stats;
 
 typedef struct tpjb_reynolds tpjb_reynolds;
@@ -198,6 +209,17 @@ void tpjb_reynolds_set_symmetric_z0(tpjb_reynolds *r, int on);
 
 /* Forget the cavitated set (next solve starts from full film). */
 void tpjb_reynolds_reset(tpjb_reynolds *r);
+
+/* Hold a cell cavitated (p = p_cav) in every later solve, whatever its
+ * multiplier: for an outer iteration (THD, TEHD) whose data make a
+ * degenerate cell (p ~ p_cav, r ~ 0) flip set at every outer step
+ * (docs/theory/reynolds.md §3.8). The complementarity the cell then
+ * misses is reported in stats.pinned_pressure. Pins stay until
+ * tpjb_reynolds_unpin_all; they survive tpjb_reynolds_reset. */
+int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx);
+void tpjb_reynolds_unpin_all(tpjb_reynolds *r);
+/* n flags, 1 = pinned (borrowed). */
+const unsigned char *tpjb_reynolds_pinned(const tpjb_reynolds *r);
 
 /* Hint for the next solve only: a predicted pressure p_pred (nx nz, e.g.
  * p + (dp/dq) dq from the sensitivities of a Newton step). The next solve

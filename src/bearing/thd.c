@@ -54,7 +54,15 @@ struct tpjb__thd {
   int stage2, it2;            /* TEHD: pads coupled since outer iteration it2 */
   double *gV, *gH, *gw, *gb, *gx, *gtmp, *gq; /* GMRES work (thd_create) */
   int gn;
+  /* degenerate cavitation cells (thd.md §1.2): each pad's set after the
+   * last outer iteration's mechanical solve and the number of times each
+   * cell changed side since the solve began */
+  unsigned char *cav_prev[TPJB_MAX_PADS], *flips[TPJB_MAX_PADS];
 };
+
+/* A cell whose cavitation state has changed this many times in one solve
+ * (back and forth twice) is held cavitated for the rest of it. */
+#define THD_PIN_FLIPS 4
 
 void tpjb__thd_destroy(tpjb_bearing *b) {
   struct tpjb__thd **slot = tpjb__bearing_thd_slot(b), *t = *slot;
@@ -67,6 +75,8 @@ void tpjb__thd_destroy(tpjb_bearing *b) {
     tpjb_free(t->ctx, t->Th[1][i]);
     tpjb_pad_set_deformation(tpjb_bearing_pad(b, i), NULL);
     tpjb_solid_destroy(&t->S[i]);
+    tpjb_free(t->ctx, t->cav_prev[i]);
+    tpjb_free(t->ctx, t->flips[i]);
     double *arr[] = {t->Tface[i], t->Tnew[i], t->w[i],
                      t->wnew[i], t->pc[i], t->rw_prev[i], t->rf_prev[i],
                      t->qscale[i]};
@@ -164,7 +174,9 @@ static int thd_create(tpjb_bearing *B) {
     if (st >= 0) {
       const size_t nl = tpjb_energy_size(t->E[i]);
       t->r_prev[i] = tpjb_calloc(ctx, nl, sizeof(double));
-      if (!t->r_prev[i]) st = TPJB_ERR_NOMEM;
+      t->cav_prev[i] = tpjb_calloc(ctx, (size_t)nx * nz, 1);
+      t->flips[i] = tpjb_calloc(ctx, (size_t)nx * nz, 1);
+      if (!t->r_prev[i] || !t->cav_prev[i] || !t->flips[i]) st = TPJB_ERR_NOMEM;
       if (c->model.level == TPJB_LEVEL_THD) {
         t->Th[0][i] = tpjb_malloc(ctx, nl * sizeof(double));
         t->Th[1][i] = tpjb_malloc(ctx, nl * sizeof(double));
@@ -722,6 +734,32 @@ static void history_predict(tpjb_bearing *B, struct tpjb__thd *t,
   t->T_journal = v > Ts ? v : Ts;
 }
 
+/* The outer iteration's guard against degenerate cavitation cells
+ * (thd.md §1.2): count the cells of each pad that changed side since the
+ * last outer iteration and hold cavitated those that have done so
+ * THD_PIN_FLIPS times. Returns the cells pinned by this call. */
+static int pin_flipping(tpjb_bearing *B, struct tpjb__thd *t, int first,
+                        tpjb_ctx *ctx) {
+  int pinned = 0;
+  for (int i = 0; i < t->n_pads; i++) {
+    tpjb_reynolds *R = tpjb_pad_reynolds(tpjb_bearing_pad(B, i));
+    const tpjb_reynolds_grid *g = tpjb_reynolds_grid_of(R);
+    const unsigned char *cav = tpjb_reynolds_cavitated(R);
+    const unsigned char *pin = tpjb_reynolds_pinned(R);
+    const int nc = g->nx * g->nz;
+    for (int c = 0; c < nc && !first; c++) {
+      if (cav[c] == t->cav_prev[i][c]) continue;
+      if (t->flips[i][c] < 255) t->flips[i][c]++;
+      if (t->flips[i][c] >= THD_PIN_FLIPS && !pin[c]) {
+        if (tpjb_reynolds_pin_cavitated(R, c, ctx) < 0) return -1;
+        pinned++;
+      }
+    }
+    memcpy(t->cav_prev[i], cav, (size_t)nc);
+  }
+  return pinned;
+}
+
 int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
   const tpjb_case *c = tpjb_bearing_case(B);
   const tpjb_solver_params *sp = &c->solver;
@@ -767,6 +805,12 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     history_predict(B, t, &c->operating, Ts);
   }
   if (!adiabatic) t->T_journal = c->operating.T_journal;
+  for (int i = 0; i < n; i++) { /* pins belong to one solve */
+    tpjb_reynolds_unpin_all(tpjb_pad_reynolds(tpjb_bearing_pad(B, i)));
+    const tpjb_reynolds_grid *g = tpjb_reynolds_grid_of(
+        tpjb_pad_reynolds(tpjb_bearing_pad(B, i)));
+    memset(t->flips[i], 0, (size_t)g->nx * g->nz);
+  }
   const double rho_s = tpjb_lubricant_density(lub, Ts, NULL);
   int it = 0, converged = 0;
   long mech_fact = 0, mech_solves = 0, ef0 = 0;
@@ -777,6 +821,10 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     mech_fact += res->factorizations;
     mech_solves += res->reynolds_solves;
     if (st < 0) break;
+    if (pin_flipping(B, t, it == 1, ctx) < 0) {
+      st = TPJB_ERR_INPUT;
+      break;
+    }
     double rise = 1.0;
     int w_ok = 1;
     dT = 0.0;
@@ -921,6 +969,12 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     pr->heat_pad = w * er->heat_pad;
     pr->heat_closure = w * er->closure;
     pr->starved = t->starved[i];
+    {
+      const tpjb_reynolds_stats *rs =
+          tpjb_reynolds_stats_of(tpjb_pad_reynolds(tpjb_bearing_pad(B, i)));
+      pr->n_pinned = rs->n_pinned;
+      pr->pinned_pressure = rs->pinned_pressure;
+    }
     pr->flow_lead_oil = w * er->mass_in / rho_s;
     pr->flow_trail_oil = w * er->mass_trail / rho_s;
     any_starved |= pr->starved;

@@ -247,6 +247,10 @@ char *tpjb_io_summary_json(const tpjb_case *c, const tpjb_bearing_result *r,
     }
     json_object_set_new(po, "flow_m3s", pf);
     json_object_set_new(po, "cavitated_cells", json_integer(p->n_cavitated));
+    if (is_thd(c)) {
+      json_object_set_new(po, "pinned_cells", json_integer(p->n_pinned));
+      json_object_set_new(po, "pinned_pressure_Pa", num(p->pinned_pressure));
+    }
     json_object_set_new(po, "unloaded", json_boolean(p->unloaded));
     json_object_set_new(po, "unstable", json_boolean(p->unstable));
     json_array_append_new(pads, po);
@@ -336,6 +340,12 @@ void tpjb_io_summary_print(FILE *out, const tpjb_case *c,
               K2C(p->T_inlet), K2C(p->T_outlet), K2C(p->T_max), K2C(p->T_75),
               p->dissipation, p->starved ? "  starvation risk" : "");
     }
+    for (int i = 0; i < r->n_pads; i++)
+      if (r->pads[i].n_pinned > 0)
+        fprintf(out, "  cavitation      pad %d: %d degenerate cell%s held cavitated, "
+                     "missing at most %.3g Pa (docs/theory/thd.md 1.2)\n",
+                i + 1, r->pads[i].n_pinned, r->pads[i].n_pinned > 1 ? "s" : "",
+                r->pads[i].pinned_pressure);
   }
 }
 

@@ -159,7 +159,7 @@ void tpjb_reynolds_destroy(tpjb_reynolds **rp) {
                     r->Ax,      r->pos_diag, r->posx_lr, r->posx_rl, r->posz_sn,
                     r->posz_ns, r->bw,       r->rr,      r->zz,      r->dd,
                     r->qq,      r->cavf,     r->gxf,     r->gzf,     r->cavp,
-                    r->ppred,   r->sguess};
+                    r->ppred,   r->sguess,   r->pin};
   for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++)
     tpjb_free(ctx, arrays[a]);
   tpjb_free(ctx, r);
@@ -365,6 +365,7 @@ int tpjb_reynolds_create(const tpjb_reynolds_grid *grid, tpjb_ctx *ctx,
   ALLOC(dd, n, sd);
   ALLOC(qq, n, sd);
   ALLOC(cavp, n, 1);
+  ALLOC(pin, n, 1);
   ALLOC(ppred, n, sd);
 
   /* The path of auto (reynolds.md §3.6): multigrid from
@@ -430,6 +431,26 @@ void tpjb_reynolds_set_symmetric_z0(tpjb_reynolds *r, int on) {
 
 void tpjb_reynolds_reset(tpjb_reynolds *r) {
   if (r) r->warm = r->hinted = 0;
+}
+
+int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
+  if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
+  if (cell < 0 || cell >= r->n)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "reynolds: cell %d to pin outside 0..%d", cell, r->n - 1);
+  if (!r->pin[cell]) r->n_pinned++;
+  r->pin[cell] = 1;
+  return TPJB_SUCCESS;
+}
+
+void tpjb_reynolds_unpin_all(tpjb_reynolds *r) {
+  if (!r || !r->n_pinned) return;
+  memset(r->pin, 0, (size_t)r->n);
+  r->n_pinned = 0;
+}
+
+const unsigned char *tpjb_reynolds_pinned(const tpjb_reynolds *r) {
+  return r ? r->pin : NULL;
 }
 
 /* Start set of the next solve: the last set (or full film), plus the cells
@@ -1164,6 +1185,8 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
     memcpy(r->cavw, r->cav, (size_t)n);
   else
     memset(r->cavw, 0, (size_t)n); /* first solve: full film */
+  if (r->n_pinned) /* (R22) pinned cells are cavitated in every iterate */
+    for (int c = 0; c < n; c++) r->cavw[c] |= r->pin[c];
 
   r->sens_per_solve = r->sens_count; /* (R16) */
   r->sens_count = 0;
@@ -1225,7 +1248,13 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
     changes = 0;
     for (int c = 0; c < n; c++) {
       const unsigned char was = r->cavw[c];
-      r->cavw[c] = was ? (monotone || !(r->rw[c] < -tau * r->diag[c]))
+      if (r->pin[c] && -r->rw[c] > TPJB__REYNOLDS_PIN_RELEASE * pscale * r->diag[c]) {
+        r->pin[c] = 0; /* (R22) not degenerate: the cell wants to be free */
+        r->n_pinned--;
+        r->stats.pins_released++;
+      }
+      r->cavw[c] = was ? (monotone || r->pin[c] ||
+                          !(r->rw[c] < -tau * r->diag[c]))
                        : r->pw[c] < p_cav;
       if (r->cavw[c] != was) {
         changes++;
@@ -1255,13 +1284,15 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       }
     }
     if (changes == 0) { /* converged: commit outputs */
-      double res = 0.0, dual = 0.0;
+      double res = 0.0, dual = 0.0, pin_dual = 0.0;
       int ncav = 0;
       for (int c = 0; c < n; c++) {
         if (r->cavw[c]) {
           ncav++;
           if (r->rw[c] < 0.0 && pscale > 0.0)
             dual = fmax(dual, -r->rw[c] / (r->diag[c] * pscale));
+          if (r->pin[c] && r->rw[c] < 0.0) /* (R22) */
+            pin_dual = fmax(pin_dual, -r->rw[c] / r->diag[c]);
         } else {
           res = fmax(res, fabs(r->rw[c]));
         }
@@ -1274,6 +1305,8 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       r->stats.n_cavitated = ncav;
       r->stats.residual = res;
       r->stats.dual_violation = dual;
+      r->stats.n_pinned = r->n_pinned;
+      r->stats.pinned_pressure = pin_dual;
       r->bc = *bc;
       r->have_solution = 1; /* factors are those of the final set */
       r->warm = 1;

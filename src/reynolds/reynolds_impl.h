@@ -47,6 +47,9 @@
 
 /* Active-set cycling guard (reynolds.md §3.7): the sets of this many
  * preceding iterations are remembered (as Zobrist hashes and sizes). */
+/* (R22) a pinned cell is released when the pressure it misses, -r_c/a_cc,
+ * exceeds this fraction of the pad's pressure scale */
+#define TPJB__REYNOLDS_PIN_RELEASE 1e-3
 #define TPJB__REYNOLDS_CYCLE_MEMORY 8
 
 /* Multigrid path: the solutions of this many sensitivities after a solve
@@ -82,6 +85,8 @@ struct tpjb_reynolds {
   unsigned char *cavw; /* n, active set of the iterate */
   unsigned char *cavh; /* n, predicted start set (tpjb_reynolds_predict) */
   int hinted;          /* the next solve starts from cavh */
+  unsigned char *pin;  /* n, 1 = held cavitated by the caller (R22) */
+  int n_pinned;        /* cells with pin set */
   int symmetric_z0;    /* z = 0 is a symmetry plane (no flux), not p_side */
 
   /* 5-point CSC pattern of A (fixed; values change); built with the

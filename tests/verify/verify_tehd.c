@@ -2,6 +2,7 @@
  * tehd.md): the heat balance of film and pads; the reduced pad model against the full one; paper 000's
  * trends on the five-pad bearing (figs. 13-16). Element-level tests are in
  * tests/unit/solid. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -62,16 +63,14 @@ static void test_reduction(const tpjb_bearing_result *full) {
  * viscosity four times the hot film's; on this preloaded bearing every pad
  * then carries a large preload pressure and its p_max is as high as
  * TEHD's (printed, not asserted); its h_min is still higher. */
-static void test_trends(const tpjb_bearing_result *te8) {
+static void test_trends(const tpjb_bearing_result *te8,
+                        const tpjb_bearing_result *te20) {
   tpjb_case c;
-  const char *s20[] = {"operating.speed=20000 rpm"};
-  load(&c, "florence-five-pad-tehd", s20, 1);
-  tpjb_bearing_result te20, hd, hde;
-  CHECK_STATUS(solve(&c, &te20), 0);
+  tpjb_bearing_result hd, hde;
   printf("clearance change %.4g um at 8000 rpm, %.4g um at 20000 rpm\n",
-         1e6 * te8->clearance_change, 1e6 * te20.clearance_change);
-  CHECK(te20.hot_clearance < te8->hot_clearance);
-  CHECK(te20.clearance_change < te8->clearance_change);
+         1e6 * te8->clearance_change, 1e6 * te20->clearance_change);
+  CHECK(te20->hot_clearance < te8->hot_clearance);
+  CHECK(te20->clearance_change < te8->clearance_change);
   const char *shd[] = {"model.level=hd"};
   load(&c, "florence-five-pad-tehd", shd, 1);
   CHECK_STATUS(solve(&c, &hd), 0);
@@ -91,6 +90,55 @@ static void test_trends(const tpjb_bearing_result *te8) {
   CHECK(te8->pads[0].h_min < hde.pads[0].h_min);
   CHECK(te8->pads[0].p_max > hde.pads[0].p_max);
   CHECK(te8->p_max > hde.p_max);
+}
+
+/* 4b. Paper 000's speed programme (fig. 13), 8000 to 20000 rpm in steps
+ * of 2000: every speed converges (at 14000-20000 rpm only with the outer
+ * iteration's guard holding a few degenerate trailing-corner cells
+ * cavitated, docs/theory/thd.md §1.2), the hot clearance falls at every
+ * step, and the clearance change and h_min are smooth in speed: at equal
+ * steps their second differences stay below a quarter of the first ones
+ * (observed 4-7 %; a pinned or flipped cell that shifted the solution by a
+ * tenth of a step would exceed it). A pinned cell misses at most 1e-3 of
+ * the pad's peak pressure (the release rule, R22). */
+static void test_programme(const tpjb_bearing_result *te8,
+                           tpjb_bearing_result *te20) {
+  enum { NS = 7 };
+  static tpjb_bearing_result r[NS];
+  r[0] = *te8;
+  for (int k = 1; k < NS; k++) {
+    char sp[64];
+    snprintf(sp, sizeof sp, "operating.speed=%d rpm", 8000 + 2000 * k);
+    const char *sets[] = {sp};
+    tpjb_case c;
+    load(&c, "florence-five-pad-tehd", sets, 1);
+    CHECK_STATUS(solve(&c, &r[k]), 0);
+  }
+  for (int k = 0; k < NS; k++) {
+    int pinned = 0;
+    double miss = 0.0;
+    for (int i = 0; i < r[k].n_pads; i++) {
+      pinned += r[k].pads[i].n_pinned;
+      miss = fmax(miss, r[k].pads[i].pinned_pressure / r[k].pads[i].p_max);
+      CHECK(r[k].pads[i].pinned_pressure <= 1e-3 * r[k].pads[i].p_max);
+    }
+    printf("%5d rpm: %d iterations, clearance change %.4g um, hot C_b %.5g "
+           "um, h_min %.4g um; %d pinned cells, miss <= %.2g p_max\n",
+           8000 + 2000 * k, r[k].thd_iterations, 1e6 * r[k].clearance_change,
+           1e6 * r[k].hot_clearance, 1e6 * r[k].h_min, pinned, miss);
+    CHECK(r[k].converged);
+    if (k > 0) CHECK(r[k].hot_clearance < r[k - 1].hot_clearance);
+  }
+  for (int k = 1; k + 1 < NS; k++) {
+    double d1 = r[k + 1].clearance_change - r[k - 1].clearance_change;
+    double d2 = r[k + 1].clearance_change - 2 * r[k].clearance_change +
+                r[k - 1].clearance_change;
+    double e1 = r[k + 1].h_min - r[k - 1].h_min;
+    double e2 = r[k + 1].h_min - 2 * r[k].h_min + r[k - 1].h_min;
+    CHECK(fabs(d2) < 0.25 * 0.5 * fabs(d1));
+    CHECK(fabs(e2) < 0.25 * 0.5 * fabs(e1));
+  }
+  *te20 = r[NS - 1];
 }
 
 /* 5. The journal's thermal growth with an adiabatic journal has no steady
@@ -136,7 +184,9 @@ int main(void) {
   tpjb_bearing_result full;
   test_heat_balance(&full);
   test_reduction(&full);
-  test_trends(&full);
+  tpjb_bearing_result te20;
+  test_programme(&full, &te20);
+  test_trends(&full, &te20);
   test_runaway();
   tpjb_ctx_destroy(&ctx);
   return test_report("verify_tehd");

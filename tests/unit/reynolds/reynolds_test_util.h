@@ -69,16 +69,17 @@ static inline void residual_from_fluxes(const tpjb_reynolds *r, const double *s,
     }
 }
 
-/* Reference: projected SOR on the 5-point system assembled here from the
+/* Reference: projected SOR (cells flagged in fixed, if given, held at
+ * p_cav) on the 5-point system assembled here from the
  * face coefficients (diag = sum G, off = -G, Dirichlet at half a cell;
  * periodic: x-face nx must equal face 0, as fill_journal makes it),
  * iterated until the max update is below tol * max |p|.  Returns the
  * iteration count (or -1 if not converged). */
-static inline int psor_reference(const tpjb_reynolds_grid *g, const double *kx,
-                                 const double *kz, const double *cx,
-                                 const double *s, const tpjb_reynolds_bc *bc,
-                                 double omega, double tol, int max_sweeps,
-                                 double *p) {
+static inline int psor_reference_fixed(
+    const tpjb_reynolds_grid *g, const double *kx, const double *kz,
+    const double *cx, const double *s, const tpjb_reynolds_bc *bc,
+    const unsigned char *fixed, double omega, double tol, int max_sweeps,
+    double *p) {
   const int nx = g->nx, nz = g->nz, n = nx * nz, per = g->periodic_x;
   const double dx = g->lx / nx, dz = g->lz / nz;
   double *gw = malloc(sizeof(double) * 4 * (size_t)n); /* W E S N */
@@ -111,9 +112,12 @@ static inline int psor_reference(const tpjb_reynolds_grid *g, const double *kx,
     }
   for (int c = 0; c < n; c++)
     p[c] = bc->p_cav > 0 ? bc->p_cav : 0.0;
+  for (int c = 0; c < n && fixed; c++)
+    if (fixed[c]) p[c] = bc->p_cav;
   for (int sw = 1; sw <= max_sweeps; sw++) {
     double dmax = 0.0, pmax = 0.0;
     for (int c = 0; c < n; c++) {
+      if (fixed && fixed[c]) continue; /* held at p_cav */
       double acc = f[c];
       for (int q = 0; q < 4; q++)
         if (nb[4 * c + q] >= 0) acc += gw[4 * c + q] * p[nb[4 * c + q]];
@@ -134,6 +138,16 @@ done:
   free(f);
   free(nb);
   return sweeps;
+}
+
+/* The same with no cell held. */
+static inline int psor_reference(const tpjb_reynolds_grid *g, const double *kx,
+                                 const double *kz, const double *cx,
+                                 const double *s, const tpjb_reynolds_bc *bc,
+                                 double omega, double tol, int max_sweeps,
+                                 double *p) {
+  return psor_reference_fixed(g, kx, kz, cx, s, bc, NULL, omega, tol,
+                              max_sweeps, p);
 }
 
 static inline int cmp_double(const void *a, const void *b) {

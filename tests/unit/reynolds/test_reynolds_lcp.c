@@ -18,7 +18,10 @@
  *    with the exact dual test (r_tol = 0), where round-off makes the
  *    active set cycle; the guard detects the recurring set, finishes
  *    with monotone updates, and the result satisfies complementarity to
- *    round-off. */
+ *    round-off;
+ *  - pinned cells (reynolds.md §3.8): held at p_cav, against projected
+ *    SOR with the cell held, the pressure they miss reported, released
+ *    when not degenerate. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -82,20 +85,34 @@ static double max_diff(const double *a, const double *b, int n) {
   return d;
 }
 
-static void partial_pad(tpjb_ctx *ctx) {
+/* The partial pad of the tests below: 60 to 300 deg, 80 x 20 cells, eps
+ * 0.6, 1 bar on the edges, p_cav = 0. NULL when the create fails. */
+static tpjb_reynolds *partial_pad_create(tpjb_ctx *ctx, tpjb_reynolds_grid *grid,
+                                         journal_film *film,
+                                         tpjb_reynolds_bc *bc) {
   const double th0 = 60.0 * TPJB_PI / 180, th1 = 300.0 * TPJB_PI / 180;
-  tpjb_reynolds_grid grid = {80, 20, RJ * (th1 - th0), LB, 0};
-  journal_film film = {RJ, CL, 0.6, th0, 1.0, 0};
+  const tpjb_reynolds_grid g = {80, 20, RJ * (th1 - th0), LB, 0};
+  const journal_film f = {RJ, CL, 0.6, th0, 1.0, 0};
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  *grid = g;
+  *film = f;
+  CHECK_STATUS(tpjb_reynolds_create(grid, ctx, &r), TPJB_SUCCESS);
+  if (!r) return NULL;
+  fill_journal(grid, film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
+               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
+  tpjb_reynolds_bc_default(bc);
+  bc->p_lead = bc->p_trail = bc->p_side = 1e5;
+  bc->p_cav = 0.0;
+  return r;
+}
+
+static void partial_pad(tpjb_ctx *ctx) {
+  tpjb_reynolds_grid grid;
+  journal_film film;
+  tpjb_reynolds_bc bc;
+  tpjb_reynolds *r = partial_pad_create(ctx, &grid, &film, &bc);
   if (!r) return;
   const int n = grid.nx * grid.nz;
-  fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
-               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
-  tpjb_reynolds_bc bc;
-  tpjb_reynolds_bc_default(&bc);
-  bc.p_lead = bc.p_trail = bc.p_side = 1e5;
-  bc.p_cav = 0.0;
   CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
   const tpjb_reynolds_stats st0 = *tpjb_reynolds_stats_of(r);
   lcp_report rep = check_lcp(r, &bc, tpjb_reynolds_s(r));
@@ -539,6 +556,112 @@ static void cycling_guard(int solver, tpjb_ctx *ctx) {
   free(ps);
 }
 
+/* Pinned cells (reynolds.md §3.8, R22) on the partial pad: a cell pinned
+ * where the solution is cavitated anyway changes nothing and misses no
+ * pressure; the free cell of smallest pressure pinned gives the solution
+ * of the LCP with that cell held at p_cav (against projected SOR with the
+ * cell held), complementarity everywhere else, and the pressure it misses
+ * equals -r_c / a_cc with r_c from the face fluxes and a_cc from the face
+ * coefficients (both independent of the solver); a pin on the peak cell
+ * (missing far more than 1e-3 of the peak) is released and the solution
+ * is the unpinned one; a pin outside the grid is refused. */
+static void pinned_cells(tpjb_ctx *ctx) {
+  tpjb_reynolds_grid grid;
+  journal_film film;
+  tpjb_reynolds_bc bc;
+  tpjb_reynolds *r = partial_pad_create(ctx, &grid, &film, &bc);
+  if (!r) return;
+  const int n = grid.nx * grid.nz, nx = grid.nx;
+  const double dx = grid.lx / nx, dz = grid.lz / grid.nz;
+  double *p0 = malloc(sizeof(double) * (size_t)n);
+  double *pref = malloc(sizeof(double) * (size_t)n);
+  double *qx = malloc(sizeof(double) * (size_t)((nx + 1) * grid.nz));
+  double *qz = malloc(sizeof(double) * (size_t)(nx * (grid.nz + 1)));
+  double *res = malloc(sizeof(double) * (size_t)n);
+  unsigned char *fixed = calloc((size_t)n, 1);
+  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  memcpy(p0, tpjb_reynolds_pressure(r), sizeof(double) * (size_t)n);
+  const unsigned char *cav = tpjb_reynolds_cavitated(r);
+  int ccav = -1, cfree = -1, cpeak = 0;
+  double pmax = 0.0;
+  for (int c = 0; c < n; c++) {
+    const int i = c % nx, j = c / nx;
+    const int interior = i > 0 && i < nx - 1 && j > 0 && j < grid.nz - 1;
+    if (p0[c] > pmax) pmax = p0[c], cpeak = c;
+    if (!interior) continue;
+    if (cav[c] && ccav < 0) ccav = c;
+    if (!cav[c] && (cfree < 0 || p0[c] < p0[cfree])) cfree = c;
+  }
+  CHECK(ccav >= 0 && cfree >= 0);
+  if (ccav < 0 || cfree < 0) goto done;
+
+  /* (a) a cavitated cell pinned */
+  CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, ccav, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
+  CHECK(st->n_pinned == 1);
+  CHECK(st->pinned_pressure == 0.0);
+  CHECK(max_diff(tpjb_reynolds_pressure(r), p0, n) <= 1e-12 * pmax);
+
+  /* (b) the free cell of least pressure pinned as well */
+  CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, cfree, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  const double *p = tpjb_reynolds_pressure(r);
+  fixed[ccav] = fixed[cfree] = 1;
+  const int sweeps = psor_reference_fixed(
+      &grid, tpjb_reynolds_kx(r), tpjb_reynolds_kz(r), tpjb_reynolds_cx(r),
+      tpjb_reynolds_s(r), &bc, fixed, 1.9, 1e-13, 100000, pref);
+  CHECK(sweeps > 0);
+  residual_from_fluxes(r, tpjb_reynolds_s(r), qx, qz, res);
+  {
+    const double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
+    const int i = cfree % nx, j = cfree / nx;
+    const int fw = i + (nx + 1) * j, fs = i + nx * j;
+    const double acc = (kx[fw] + kx[fw + 1]) * dz / dx +
+                       (kz[fs] + kz[fs + nx]) * dx / dz;
+    const double miss = -res[cfree] / acc;
+    printf("pinned: free cell (%d, %d) at %.4g Pa (%.2g p_max) held at p_cav: "
+           "misses %.4g Pa (solver %.4g Pa); |p - p_psor| %.3g Pa\n", i, j,
+           p0[cfree], p0[cfree] / pmax, miss, st->pinned_pressure,
+           max_diff(p, pref, n));
+    CHECK(st->n_pinned == 2);
+    CHECK(p[cfree] == bc.p_cav && p[ccav] == bc.p_cav);
+    CHECK(res[cfree] < 0.0);
+    CHECK_CLOSE(st->pinned_pressure, miss, 1e-9, 0);
+    CHECK(max_diff(p, pref, n) <= 1e-9 * pmax);
+    /* complementarity on every other cell */
+    int bad = 0;
+    for (int c = 0; c < n; c++) {
+      if (c == cfree || c == ccav) continue;
+      if (p[c] < bc.p_cav) bad++;
+      if (tpjb_reynolds_cavitated(r)[c] && res[c] < -1e-12 * acc * pmax) bad++;
+    }
+    CHECK(bad == 0);
+  }
+
+  /* (c) the peak cell pinned: released, the unpinned solution */
+  tpjb_reynolds_unpin_all(r);
+  CHECK(tpjb_reynolds_pinned(r)[cfree] == 0);
+  const long released = st->pins_released;
+  CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, cpeak, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK(st->n_pinned == 0 && st->pins_released == released + 1);
+  CHECK(tpjb_reynolds_pinned(r)[cpeak] == 0);
+  CHECK(max_diff(tpjb_reynolds_pressure(r), p0, n) <= 1e-9 * pmax);
+
+  /* (d) outside the grid */
+  CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, n, ctx), TPJB_ERR_INPUT);
+  tpjb_ctx_clear(ctx);
+done:
+  free(p0);
+  free(pref);
+  free(qx);
+  free(qz);
+  free(res);
+  free(fixed);
+  tpjb_reynolds_destroy(&r);
+}
+
 int main(void) {
   tpjb_ctx *ctx = NULL;
   tpjb_ctx_create(NULL, &ctx);
@@ -550,6 +673,7 @@ int main(void) {
   full_journal(ctx);
   reuse_sequence(0, ctx);
   reuse_sequence(1, ctx);
+  pinned_cells(ctx);
   tpjb_ctx_destroy(&ctx);
   return test_report("test_reynolds_lcp");
 }
