@@ -122,10 +122,6 @@ typedef struct {
                                  springs of the pivot's contact stiffness */
 } tpjb_tehd_params;
 
-/* Material presets: "steel", "brass", "bronze", "babbitt" (tin based);
- * returns 0, or -1 for an unknown name. */
-int tpjb_material_preset(const char *name, tpjb_material *m);
-
 /* A whole case as read from input. */
 typedef struct {
   char name[128];

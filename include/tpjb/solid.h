@@ -58,6 +58,10 @@ typedef struct {
   double c;        /* J/(kg K) (capacity matrix, transient) */
 } tpjb_material;
 
+/* Material presets: "steel", "brass", "bronze", "babbitt" (tin based);
+ * returns 0, or -1 for an unknown name. */
+int tpjb_material_preset(const char *name, tpjb_material *m);
+
 typedef enum { TPJB_SOLID_FULL = 0, TPJB_SOLID_MODAL } tpjb_solid_reduction;
 
 /* Pivot support of the body (docs/theory/solid.md §3):

@@ -295,26 +295,6 @@ static int check_operating(const tpjb_case *c, tpjb_ctx *ctx) {
   return TPJB_SUCCESS;
 }
 
-/* Typical room-temperature properties (E, nu, alpha, k, rho, c):
- * steel as paper 000 Table 1; brass (CuZn39Pb3), bronze (CuSn12),
- * tin babbitt (ASTM B23 grade 2), handbook values. */
-int tpjb_material_preset(const char *name, tpjb_material *m) {
-  static const struct {
-    const char *name;
-    tpjb_material m;
-  } presets[] = {
-      {"steel", {210e9, 0.31, 12.3e-6, 44.5, 7850.0, 475.0}},
-      {"brass", {97e9, 0.34, 20.5e-6, 110.0, 8470.0, 377.0}},
-      {"bronze", {105e9, 0.34, 18.0e-6, 55.0, 8800.0, 376.0}},
-      {"babbitt", {53e9, 0.33, 23.0e-6, 56.0, 7400.0, 230.0}}};
-  for (size_t i = 0; i < sizeof presets / sizeof *presets; i++)
-    if (!strcmp(name, presets[i].name)) {
-      *m = presets[i].m;
-      return 0;
-    }
-  return -1;
-}
-
 static int check_material(const tpjb_material *m, const char *key,
                           tpjb_ctx *ctx) {
   if (!(isfinite(m->E) && m->E > 0.0))

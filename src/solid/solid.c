@@ -79,25 +79,35 @@ struct tpjb_solid {
 
 /* ---- parameters, accessors ---------------------------------------------- */
 
+/* Typical room-temperature properties (E, nu, alpha, k, rho, c):
+ * steel as paper 000 Table 1; brass (CuZn39Pb3), bronze (CuSn12),
+ * tin babbitt (ASTM B23 grade 2), handbook values. */
+int tpjb_material_preset(const char *name, tpjb_material *m) {
+  static const struct {
+    const char *name;
+    tpjb_material m;
+  } presets[] = {
+      {"steel", {210e9, 0.31, 12.3e-6, 44.5, 7850.0, 475.0}},
+      {"brass", {97e9, 0.34, 20.5e-6, 110.0, 8470.0, 377.0}},
+      {"bronze", {105e9, 0.34, 18.0e-6, 55.0, 8800.0, 376.0}},
+      {"babbitt", {53e9, 0.33, 23.0e-6, 56.0, 7400.0, 230.0}}};
+  for (size_t i = 0; i < sizeof presets / sizeof *presets; i++)
+    if (!strcmp(name, presets[i].name)) {
+      *m = presets[i].m;
+      return 0;
+    }
+  return -1;
+}
+
 void tpjb_solid_params_default(tpjb_solid_params *p) {
   if (!p) return;
   memset(p, 0, sizeof *p);
   p->n_r = 5;
   p->pivot_frac = 0.5;
-  /* steel of paper 000 (model.md §9.2) */
-  p->body.E = 210e9;
-  p->body.nu = 0.31;
-  p->body.alpha = 12.3e-6;
-  p->body.k = 44.5;
-  p->body.rho = 7850.0;
-  p->body.c = 475.0;
-  /* tin-based white metal (ASTM B23 grade 2), used when thickness > 0 */
-  p->babbitt.E = 52e9;
-  p->babbitt.nu = 0.33;
-  p->babbitt.alpha = 23e-6;
-  p->babbitt.k = 55.0;
-  p->babbitt.rho = 7400.0;
-  p->babbitt.c = 230.0;
+  /* steel of paper 000 (model.md §9.2); tin-based white metal, used when
+   * babbitt_thickness > 0 */
+  tpjb_material_preset("steel", &p->body);
+  tpjb_material_preset("babbitt", &p->babbitt);
   p->h_conv = 50.0;
   p->reduction = TPJB_SOLID_FULL;
   p->n_modes = 16;
