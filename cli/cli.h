@@ -72,6 +72,26 @@ const char *cli_value(const char *cmd, int argc, char **argv, int *a);
  * exit code of the failure. */
 int cli_case_open(const cli_args *o, tpjb_case *c, tpjb_io_output *oo,
                   tpjb_bearing **b, tpjb_ctx *ctx);
+/* One option of a command: a flag (given: *flag = value), or with text
+ * an option with a value (--name V or --name=V: *text = V). Entries may
+ * share a name: the option then sets each of them. */
+typedef struct {
+  const char *name;
+  int *flag;
+  int value;
+  const char **text;
+} cli_opt;
+/* cli_parse's answer when --help / -h printed the usage (exit EXIT_OK). */
+#define CLI_HELPED (-1)
+/* Parse argv[1..]: the common arguments into o, the command's own options
+ * by opts (n_opts entries), --help / -h by usage(stdout). Returns EXIT_OK,
+ * EXIT_USAGE (the problem printed) or CLI_HELPED. */
+int cli_parse(cli_args *o, const cli_opt *opts, int n_opts,
+              void (*usage)(FILE *), int argc, char **argv);
+/* Print the JSON text js on stdout and free it: EXIT_OK; js NULL (the
+ * writer failed): "tpjb CMD: " and the context's message on stderr,
+ * EXIT_INTERNAL. */
+int cli_print_json(const char *cmd, char *js, tpjb_ctx *ctx);
 /* Print "tpjb CMD: unknown option ..." and return EXIT_USAGE. */
 int cli_unknown_option(const char *cmd, const char *opt);
 

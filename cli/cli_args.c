@@ -2,6 +2,7 @@
  * (or --set=K=V), -o DIR and --json, and the messages for a missing value
  * or an unknown option. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -55,6 +56,48 @@ int cli_case_open(const cli_args *o, tpjb_case *c, tpjb_io_output *oo,
   if (st < 0) {
     fprintf(stderr, "tpjb %s: %s\n", o->cmd, tpjb_ctx_message(ctx));
     return cli_exit_code(st);
+  }
+  return EXIT_OK;
+}
+
+int cli_print_json(const char *cmd, char *js, tpjb_ctx *ctx) {
+  if (!js) {
+    fprintf(stderr, "tpjb %s: %s\n", cmd, tpjb_ctx_message(ctx));
+    return EXIT_INTERNAL;
+  }
+  printf("%s\n", js);
+  free(js);
+  return EXIT_OK;
+}
+
+int cli_parse(cli_args *o, const cli_opt *opts, int n_opts,
+              void (*usage)(FILE *), int argc, char **argv) {
+  for (int a = 1; a < argc; a++) {
+    const char *s = argv[a];
+    int r = cli_common_arg(o, argc, argv, &a);
+    if (r < 0) return EXIT_USAGE;
+    if (r > 0) continue;
+    if (!strcmp(s, "--help") || !strcmp(s, "-h")) {
+      usage(stdout);
+      return CLI_HELPED;
+    }
+    int known = 0;
+    for (int k = 0; k < n_opts; k++) {
+      const cli_opt *q = &opts[k];
+      const size_t len = strlen(q->name);
+      if (strncmp(s, q->name, len) || (s[len] != '\0' && !(q->text && s[len] == '=')))
+        continue;
+      known = 1;
+      if (!q->text) {
+        *q->flag = q->value;
+        continue;
+      }
+      const char *v = s[len] == '=' ? s + len + 1 : cli_value(o->cmd, argc, argv, &a);
+      if (!v) return EXIT_USAGE;
+      *q->text = v;
+      break;
+    }
+    if (!known) return cli_unknown_option(o->cmd, s);
   }
   return EXIT_OK;
 }

@@ -58,36 +58,14 @@ int cmd_coeffs(int argc, char **argv) {
   int ratio[CLI_MAX_LIST], nf = 0, ns = 0;
   if (!sets) return EXIT_INTERNAL;
   cli_args o = {"coeffs", NULL, NULL, sets, 0, 0};
-  for (int a = 1; a < argc; a++) {
-    const char *s = argv[a];
-    int r = cli_common_arg(&o, argc, argv, &a);
-    if (r > 0) continue;
-    if (r == 0 && (!strcmp(s, "--help") || !strcmp(s, "-h"))) {
-      coeffs_usage(stdout);
-      free(sets);
-      return EXIT_OK;
-    }
-    if (r == 0 && !strcmp(s, "--massless-pads")) {
-      massless = 1;
-    } else if (r == 0 && !strcmp(s, "--plots")) {
-      plots = 1;
-    } else if (r == 0 && (!strcmp(s, "--freq") || !strcmp(s, "--speeds"))) {
-      const char *v = cli_value("coeffs", argc, argv, &a);
-      if (!v) r = -1;
-      else if (s[2] == 'f') freq_text = v;
-      else speeds_text = v;
-    } else if (r == 0 && !strncmp(s, "--freq=", 7)) {
-      freq_text = s + 7;
-    } else if (r == 0 && !strncmp(s, "--speeds=", 9)) {
-      speeds_text = s + 9;
-    } else if (r == 0) {
-      r = -1;
-      cli_unknown_option("coeffs", s);
-    }
-    if (r < 0) {
-      free(sets);
-      return EXIT_USAGE;
-    }
+  const cli_opt opts[] = {{"--massless-pads", &massless, 1, NULL},
+                          {"--plots", &plots, 1, NULL},
+                          {"--freq", NULL, 0, &freq_text},
+                          {"--speeds", NULL, 0, &speeds_text}};
+  rc = cli_parse(&o, opts, (int)(sizeof opts / sizeof *opts), coeffs_usage, argc, argv);
+  if (rc != EXIT_OK) {
+    free(sets);
+    return rc == CLI_HELPED ? EXIT_OK : rc;
   }
   outdir = o.outdir;
   json = o.json;
@@ -197,14 +175,8 @@ int cmd_coeffs(int argc, char **argv) {
     }
   }
   if (json) {
-    char *js = tpjb_io_coeffs_json(&doc, ctx);
-    if (js) {
-      printf("%s\n", js);
-      free(js);
-    } else {
-      fprintf(stderr, "tpjb coeffs: %s\n", tpjb_ctx_message(ctx));
+    if (cli_print_json("coeffs", tpjb_io_coeffs_json(&doc, ctx), ctx) != EXIT_OK)
       rc = EXIT_INTERNAL;
-    }
   } else {
     tpjb_io_coeffs_print(stdout, &doc);
     if (outdir) printf("  results written to %s/\n", outdir);

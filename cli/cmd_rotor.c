@@ -105,22 +105,11 @@ int cmd_rotor(int argc, char **argv) {
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
   if (!sets) return EXIT_INTERNAL;
   cli_args o = {"rotor", NULL, NULL, sets, 0, 0};
-  for (int a = 1; a < argc; a++) {
-    const char *s = argv[a];
-    int r = cli_common_arg(&o, argc, argv, &a);
-    if (r > 0) continue;
-    if (r == 0 && !strcmp(s, "--plots")) {
-      plots = 1;
-      continue;
-    }
-    if (r == 0 && (!strcmp(s, "--help") || !strcmp(s, "-h"))) {
-      rotor_usage(stdout);
-      free(sets);
-      return EXIT_OK;
-    }
-    if (r == 0) cli_unknown_option("rotor", s);
+  const cli_opt opts[] = {{"--plots", &plots, 1, NULL}};
+  rc = cli_parse(&o, opts, 1, rotor_usage, argc, argv);
+  if (rc != EXIT_OK) {
     free(sets);
-    return EXIT_USAGE;
+    return rc == CLI_HELPED ? EXIT_OK : rc;
   }
   source = o.source;
   outdir = o.outdir;
@@ -292,13 +281,8 @@ int cmd_rotor(int argc, char **argv) {
     }
   }
   if (json) {
-    char *js = tpjb_io_rotor_json(&d, ctx);
-    if (js) {
-      printf("%s\n", js);
-      free(js);
-    } else {
+    if (cli_print_json("rotor", tpjb_io_rotor_json(&d, ctx), ctx) != EXIT_OK)
       rc = EXIT_INTERNAL;
-    }
   } else {
     tpjb_io_rotor_print(stdout, &d);
     if (outdir) printf("  results written to %s/\n", outdir);

@@ -27,33 +27,20 @@ int cmd_run(int argc, char **argv) {
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
   if (!sets) return EXIT_INTERNAL;
   cli_args o = {"run", NULL, NULL, sets, 0, 0};
-  for (int a = 1; a < argc; a++) {
-    const char *s = argv[a];
-    int r = cli_common_arg(&o, argc, argv, &a);
-    if (r < 0) {
-      free(sets);
-      return EXIT_USAGE;
-    } else if (r > 0) {
-      continue;
-    } else if (!strcmp(s, "--help") || !strcmp(s, "-h")) {
-      run_usage(stdout);
-      free(sets);
-      return EXIT_OK;
-    } else if (!strcmp(s, "--plots")) {
-      flags.plots = 1;
-    } else if (!strcmp(s, "--vtk")) {
-      flags.vtk = 1;
-    } else if (!strcmp(s, "--report")) {
-      flags.report = 1;
-    } else if (!strcmp(s, "--hdf5")) {
-      flags.format = TPJB_FORMAT_HDF5;
-    } else if (!strcmp(s, "--all")) {
-      flags.plots = flags.vtk = flags.report = 1;
-    } else {
-      free(sets);
-      return cli_unknown_option("run", s);
-    }
+  int hdf5 = 0;
+  const cli_opt opts[] = {{"--plots", &flags.plots, 1, NULL},
+                          {"--vtk", &flags.vtk, 1, NULL},
+                          {"--report", &flags.report, 1, NULL},
+                          {"--hdf5", &hdf5, 1, NULL},
+                          {"--all", &flags.plots, 1, NULL},
+                          {"--all", &flags.vtk, 1, NULL},
+                          {"--all", &flags.report, 1, NULL}};
+  rc = cli_parse(&o, opts, (int)(sizeof opts / sizeof *opts), run_usage, argc, argv);
+  if (rc != EXIT_OK) {
+    free(sets);
+    return rc == CLI_HELPED ? EXIT_OK : rc;
   }
+  if (hdf5) flags.format = TPJB_FORMAT_HDF5;
   outdir = o.outdir;
   json = o.json;
   if (!outdir && (flags.plots || flags.vtk || flags.report || flags.format)) {
@@ -107,13 +94,8 @@ int cmd_run(int argc, char **argv) {
       }
     }
     if (json) {
-      char *js = tpjb_io_summary_json(c, res, ctx);
-      if (js) {
-        printf("%s\n", js);
-        free(js);
-      } else {
+      if (cli_print_json("run", tpjb_io_summary_json(c, res, ctx), ctx) != EXIT_OK)
         rc = EXIT_INTERNAL;
-      }
     } else {
       tpjb_io_summary_print(stdout, c, res);
       if (outdir) printf("  results written to %s/\n", outdir);

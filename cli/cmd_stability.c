@@ -42,36 +42,16 @@ int cmd_stability(int argc, char **argv) {
   int ratio[CLI_MAX_LIST], nf = 0, nr = 0;
   if (!sets) return EXIT_INTERNAL;
   cli_args o = {"stability", NULL, NULL, sets, 0, 0};
-  for (int a = 1; a < argc; a++) {
-    const char *s = argv[a];
-    int r = cli_common_arg(&o, argc, argv, &a);
-    if (r > 0) continue;
-    if (r == 0 && (!strcmp(s, "--help") || !strcmp(s, "-h"))) {
-      stability_usage(stdout);
-      free(sets);
-      return EXIT_OK;
-    }
-    if (r == 0 && !strcmp(s, "--massless-pads")) {
-      massless = 1;
-    } else if (r == 0 && !strcmp(s, "--onset")) {
-      onset_flag = 1;
-    } else if (r == 0 && !strcmp(s, "--no-onset")) {
-      onset_flag = 0;
-    } else if (r == 0 && (!strcmp(s, "--freq") || !strcmp(s, "--mass") ||
-                          !strcmp(s, "--range"))) {
-      const char *v = cli_value("stability", argc, argv, &a);
-      if (!v) r = -1;
-      else if (!strcmp(s, "--freq")) freq_text = v;
-      else if (!strcmp(s, "--mass")) mass_text = v;
-      else range_text = v;
-    } else if (r == 0) {
-      r = -1;
-      cli_unknown_option("stability", s);
-    }
-    if (r < 0) {
-      free(sets);
-      return EXIT_USAGE;
-    }
+  const cli_opt opts[] = {{"--massless-pads", &massless, 1, NULL},
+                          {"--onset", &onset_flag, 1, NULL},
+                          {"--no-onset", &onset_flag, 0, NULL},
+                          {"--freq", NULL, 0, &freq_text},
+                          {"--mass", NULL, 0, &mass_text},
+                          {"--range", NULL, 0, &range_text}};
+  rc = cli_parse(&o, opts, (int)(sizeof opts / sizeof *opts), stability_usage, argc, argv);
+  if (rc != EXIT_OK) {
+    free(sets);
+    return rc == CLI_HELPED ? EXIT_OK : rc;
   }
   source = o.source;
   outdir = o.outdir;
@@ -227,13 +207,8 @@ int cmd_stability(int argc, char **argv) {
     }
   }
   if (json) {
-    char *js = tpjb_io_stability_json(&doc, ctx);
-    if (js) {
-      printf("%s\n", js);
-      free(js);
-    } else {
+    if (cli_print_json("stability", tpjb_io_stability_json(&doc, ctx), ctx) != EXIT_OK)
       rc = EXIT_INTERNAL;
-    }
   } else {
     tpjb_io_stability_print(stdout, &doc);
     if (outdir) printf("  results written to %s/\n", outdir);

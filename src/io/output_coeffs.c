@@ -35,10 +35,14 @@ static json_t *matn(const double *a, int n) {
 }
 
 static const char *perturbation_text(tpjb_level l) {
-  return l == TPJB_LEVEL_HD
-             ? "linearized isothermal Reynolds equation about the equilibrium"
-             : "linearized Reynolds equation about the equilibrium, "
-               "temperature field frozen in the perturbation";
+  if (l == TPJB_LEVEL_HD)
+    return "linearized isothermal Reynolds equation about the equilibrium";
+  if (l == TPJB_LEVEL_THD)
+    return "linearized Reynolds equation about the equilibrium, "
+           "temperature field frozen in the perturbation";
+  return "linearized Reynolds equation about the equilibrium, temperature "
+         "field and the pads' elastic deformation frozen in the perturbation "
+         "(the pads move as rigid bodies on their pivots)";
 }
 
 static json_t *reduced_json(const tpjb_dyncoef_reduced *r, double speed) {
