@@ -37,17 +37,24 @@ static void test_heat_balance(tpjb_bearing_result *r) {
   CHECK_CLOSE(r->heat_journal, 0.0, 0, 1e-3 * r->dissipation);
 }
 
-/* 3. The modal pad model against the full one on the built-in case: the
- * face displacement within 2 % of its range, and the bearing's state
- * within 0.5 %. */
-static void test_reduction(const tpjb_bearing_result *full) {
-  const char *sets[] = {"tehd.reduction=modal"};
+/* 3. The modal pad model against the full one on the built-in cases
+ * (florence-five-pad-tehd; dtu-two-pad at TEHD, its brass pads): the face
+ * displacement within 2 % of its range, and the bearing's state within
+ * 0.5 %. full: the full solution when already solved, else NULL. */
+static void test_reduction(const char *name, const char *level,
+                           const tpjb_bearing_result *full) {
+  const char *sets[] = {"tehd.reduction=modal", level};
   tpjb_case c;
-  load(&c, "florence-five-pad-tehd", sets, 1);
-  tpjb_bearing_result r;
+  tpjb_bearing_result r, f;
+  if (!full) {
+    load(&c, name, sets + 1, level ? 1 : 0);
+    CHECK_STATUS(solve(&c, &f), 0);
+    full = &f;
+  }
+  load(&c, name, sets, level ? 2 : 1);
   CHECK_STATUS(solve(&c, &r), 0);
-  printf("modal: error %.3g, h_min %.5g / %.5g um, clearance change %.4g / "
-         "%.4g um\n", r.modal_error, 1e6 * r.h_min, 1e6 * full->h_min,
+  printf("%s modal: error %.3g, h_min %.5g / %.5g um, clearance change %.4g "
+         "/ %.4g um\n", name, r.modal_error, 1e6 * r.h_min, 1e6 * full->h_min,
          1e6 * r.clearance_change, 1e6 * full->clearance_change);
   CHECK(r.modal_error < 0.02);
   CHECK_CLOSE(r.h_min, full->h_min, 5e-3, 0);
@@ -183,7 +190,8 @@ int main(void) {
   if (tpjb_ctx_create(NULL, &ctx)) return 1;
   tpjb_bearing_result full;
   test_heat_balance(&full);
-  test_reduction(&full);
+  test_reduction("florence-five-pad-tehd", NULL, &full);
+  test_reduction("dtu-two-pad", "model.level=tehd", NULL);
   tpjb_bearing_result te20;
   test_programme(&full, &te20);
   test_trends(&full, &te20);
