@@ -6,8 +6,9 @@
 # speed. Bearing mesh for rotor work: 30 x 10 cells per pad and 10 layers
 # across the film, against the 60 x 20 x 20 of florence-five-pad: on this
 # rotor's Campbell diagram the lightly damped modes' frequencies differ by
-# 0.04 % (median; at most 1.5 %) and their log decrements by 2.5 % (at most
-# 4 %), at a fifth of the cost (docs/theory/rotor.md, Supports).
+# 0.04 % (median; at most 0.16 %) and their log decrements by 2.5 % (at
+# most 4 %), at a fifth of the cost (docs/theory/rotor.md, Supports; test
+# verify_rotor_mesh).
 #
 # Run: tpjb rotor rotor-paper000-w1-thd [-o DIR] [--json]
 name: Paper 000 rotor W1 (20 kg disc at 301 mm), THD bearings

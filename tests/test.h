@@ -4,6 +4,7 @@
 #define TPJB_TEST_H
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int test_failures = 0;
@@ -54,6 +55,17 @@ static int test_checks = 0;
               __LINE__, a_ ? a_ : "(null)", b_ ? b_ : "(null)");              \
     }                                                                         \
   } while (0)
+
+static inline int test_cmp_double(const void *a, const void *b) {
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The median of v[0..n-1] (n >= 1); sorts v in place. */
+static inline double test_median(double *v, int n) {
+  qsort(v, (size_t)n, sizeof *v, test_cmp_double);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 static inline int test_report(const char *name) {
   printf("%s: %d checks, %d failed\n", name, test_checks, test_failures);

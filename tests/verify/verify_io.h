@@ -8,7 +8,7 @@
 #include "tpjb/tpjb.h"
 
 /* Read a built-in case (or file) with --set overrides; exits on error. */
-static void verify_load(tpjb_ctx *ctx, tpjb_case *c, const char *name,
+static inline void verify_load(tpjb_ctx *ctx, tpjb_case *c, const char *name,
                         const char **sets, int n) {
   if (tpjb_io_case_read(name, sets, n, c, ctx) < 0) {
     fprintf(stderr, "case %s: %s\n", name, tpjb_ctx_message(ctx));
@@ -17,7 +17,7 @@ static void verify_load(tpjb_ctx *ctx, tpjb_case *c, const char *name,
 }
 
 /* Create, solve statically, destroy; returns the solve's status. */
-static int verify_solve(tpjb_ctx *ctx, const tpjb_case *c,
+static inline int verify_solve(tpjb_ctx *ctx, const tpjb_case *c,
                         tpjb_bearing_result *r) {
   tpjb_bearing *b = NULL;
   int st = tpjb_bearing_create(c, ctx, &b);

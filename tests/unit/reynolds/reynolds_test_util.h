@@ -150,13 +150,4 @@ static inline int psor_reference(const tpjb_reynolds_grid *g, const double *kx,
                               max_sweeps, p);
 }
 
-static inline int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-static inline double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 #endif

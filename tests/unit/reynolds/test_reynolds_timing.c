@@ -106,7 +106,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
     }
     out->fact_cold[reuse] = (st->factorizations - f0) / cold_reps;
     out->it_cold = st->iterations;
-    out->t[reuse][T_COLD] = median(t, cold_reps);
+    out->t[reuse][T_COLD] = test_median(t, cold_reps);
     if (!reuse)
       CHECK(st->factorizations - f0 == (long)cold_reps * st->iterations);
     if (mg) CHECK(st->factorizations == 0 && st->mg_fallbacks == 0);
@@ -121,7 +121,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
       t[k] = tpjb_wall_time() - t0;
       i0 += st->iterations;
     }
-    out->t[reuse][T_WARM] = median(t, reps);
+    out->t[reuse][T_WARM] = test_median(t, reps);
     out->fact_warm[reuse] = (double)(st->factorizations - f0) / reps;
     out->pcg_warm[reuse] = (double)(PCG_COUNT(st) - p0) / reps;
     out->it_warm = (double)i0 / reps;
@@ -145,7 +145,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
       ps += PCG_COUNT(st) - p0;
       fs += st->factorizations - f0;
     }
-    out->t[reuse][T_SENS] = median(t, reps);
+    out->t[reuse][T_SENS] = test_median(t, reps);
     out->pcg_sens[reuse] = (double)ps / reps;
     out->fact_sens[reuse] = (double)fs / reps;
     if (!reuse) CHECK(st->preconditioned_iterations == 0);
@@ -160,7 +160,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
         tpjb_reynolds_sensitivity(r, dk[0], dk[1], dk[2], NULL, dp, ctx);
       t[k] = tpjb_wall_time() - t0;
     }
-    out->t[reuse][T_STEP] = median(t, reps);
+    out->t[reuse][T_STEP] = test_median(t, reps);
     out->fact_step[reuse] = (double)(st->factorizations - f0) / reps;
 
     if (!reuse) {
@@ -171,7 +171,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
         t[k] = tpjb_wall_time() - t0;
         if (!ok) CHECK(ok);
       }
-      out->t[0][T_REFACTOR] = median(t, reps);
+      out->t[0][T_REFACTOR] = test_median(t, reps);
       for (int k = 0; k < reps; k++) { /* klu_solve alone */
         for (int c = 0; c < n; c++)
           b[c] = 1.0;
@@ -179,7 +179,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
         klu_solve(r->symbolic, r->numeric, n, 1, b, &r->common);
         t[k] = tpjb_wall_time() - t0;
       }
-      out->t[0][T_KLU_SOLVE] = median(t, reps);
+      out->t[0][T_KLU_SOLVE] = test_median(t, reps);
       out->lu = r->numeric->lnz + r->numeric->unz;
     }
 #undef SET_STATE
