@@ -110,36 +110,32 @@ int tpjb_rotor_support_coefficients(tpjb_rotor *r, int s, double Omega,
 }
 
 /* Journal j and pedestal p (or ground): force on the journal -B (q_j -
- * q_p), on the pedestal +B (q_j - q_p) (R12). */
+ * q_p), on the pedestal +B (q_j - q_p) (R12). The DOFs the support
+ * couples (journal x, y, then pedestal x, y when there is one) and their
+ * signs; returns their count, 2 or 4. */
+static int support_dofs(const support_state *ss, int d[4], double sg[4]) {
+  d[0] = ss->dof[0], d[1] = ss->dof[1], d[2] = ss->ped[0], d[3] = ss->ped[1];
+  sg[0] = sg[1] = 1.0, sg[2] = sg[3] = -1.0;
+  return ss->ped[0] >= 0 ? 4 : 2;
+}
+
 void tpjb__rotor_add_support_real(const tpjb_rotor *r, int s, double *A,
                                   double B[2][2]) {
-  const int n = r->n_dofs;
-  const support_state *ss = &r->sup[s];
-  for (int a = 0; a < 2; a++)
-    for (int b = 0; b < 2; b++) {
-      A[ss->dof[a] * n + ss->dof[b]] += B[a][b];
-      if (ss->ped[0] >= 0) {
-        A[ss->dof[a] * n + ss->ped[b]] -= B[a][b];
-        A[ss->ped[a] * n + ss->dof[b]] -= B[a][b];
-        A[ss->ped[a] * n + ss->ped[b]] += B[a][b];
-      }
-    }
+  int d[4];
+  double sg[4];
+  const int m = support_dofs(&r->sup[s], d, sg), n = r->n_dofs;
+  for (int a = 0; a < m; a++)
+    for (int b = 0; b < m; b++) A[d[a] * n + d[b]] += sg[a] * sg[b] * B[a % 2][b % 2];
 }
 
 void tpjb__rotor_add_support_complex(const tpjb_rotor *r, int s,
                                      double complex *A,
                                      double complex B[2][2]) {
-  const int n = r->n_dofs;
-  const support_state *ss = &r->sup[s];
-  for (int a = 0; a < 2; a++)
-    for (int b = 0; b < 2; b++) {
-      A[ss->dof[a] * n + ss->dof[b]] += B[a][b];
-      if (ss->ped[0] >= 0) {
-        A[ss->dof[a] * n + ss->ped[b]] -= B[a][b];
-        A[ss->ped[a] * n + ss->dof[b]] -= B[a][b];
-        A[ss->ped[a] * n + ss->ped[b]] += B[a][b];
-      }
-    }
+  int d[4];
+  double sg[4];
+  const int m = support_dofs(&r->sup[s], d, sg), n = r->n_dofs;
+  for (int a = 0; a < m; a++)
+    for (int b = 0; b < m; b++) A[d[a] * n + d[b]] += sg[a] * sg[b] * B[a % 2][b % 2];
 }
 
 const tpjb_bearing_result *tpjb_rotor_bearing_result(const tpjb_rotor *r,
