@@ -6,39 +6,32 @@
 
 #include "cli.h"
 
+static void check_usage(FILE *out) {
+  fprintf(out, "usage: tpjb check CASE [--set KEY=VALUE ...]\n"
+               "Reads and checks the case; prints the first error as\n"
+               "FILE:LINE:COL: key.path: message and exits 2.\n");
+}
+
 int cmd_check(int argc, char **argv) {
-  const char *source = NULL;
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
-  int n_sets = 0, rc = EXIT_OK;
+  int rc = EXIT_OK;
   if (!sets) return EXIT_INTERNAL;
-  for (int a = 1; a < argc; a++) {
-    if (!strcmp(argv[a], "--help") || !strcmp(argv[a], "-h")) {
-      printf("usage: tpjb check CASE [--set KEY=VALUE ...]\n"
-             "Reads and checks the case; prints the first error as\n"
-             "FILE:LINE:COL: key.path: message and exits 2.\n");
-      free(sets);
-      return EXIT_OK;
-    } else if (!strcmp(argv[a], "--set") && a + 1 < argc) {
-      sets[n_sets++] = argv[++a];
-    } else if (!strncmp(argv[a], "--set=", 6)) {
-      sets[n_sets++] = argv[a] + 6;
-    } else if (argv[a][0] == '-' && argv[a][1] != '\0') {
-      fprintf(stderr, "tpjb check: unknown option '%s'\n", argv[a]);
-      free(sets);
-      return EXIT_USAGE;
-    } else if (!source) {
-      source = argv[a];
-    } else {
-      fprintf(stderr, "tpjb check: more than one case given ('%s')\n", argv[a]);
-      free(sets);
-      return EXIT_USAGE;
-    }
+  cli_args o = {"check", NULL, NULL, sets, 0, 0};
+  rc = cli_parse(&o, NULL, 0, check_usage, argc, argv);
+  if (rc == EXIT_OK && (o.outdir || o.json)) {
+    fprintf(stderr, "tpjb check: -o and --json do not apply (check writes nothing)\n");
+    rc = EXIT_USAGE;
   }
-  if (!source) {
+  if (rc == EXIT_OK && !o.source) {
     fprintf(stderr, "usage: tpjb check CASE [--set KEY=VALUE ...]\n");
-    free(sets);
-    return EXIT_USAGE;
+    rc = EXIT_USAGE;
   }
+  if (rc != EXIT_OK) {
+    free(sets);
+    return rc == CLI_HELPED ? EXIT_OK : rc;
+  }
+  const char *source = o.source;
+  const int n_sets = o.n_sets;
   tpjb_ctx *ctx = NULL;
   if (tpjb_ctx_create(NULL, &ctx)) {
     free(sets);
