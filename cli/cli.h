@@ -46,6 +46,10 @@ void cli_progress_end(cli_progress *p);
 int cli_parse_list(const char *opt, const char *text, int allow_ratio,
                    double *value, int *is_ratio, int max, int *n);
 
+/* Make a threaded BLAS (OpenBLAS) use one thread from here on, when the
+ * BLAS linked is one that can be told so; otherwise nothing (cli_args.c). */
+void cli_blas_single_thread(void);
+
 /* Map a library status to an exit code. */
 int cli_exit_code(int status);
 

@@ -101,3 +101,12 @@ int cli_parse(cli_args *o, const cli_opt *opts, int n_opts,
   }
   return EXIT_OK;
 }
+
+/* OpenBLAS's own call, weak: resolved when the BLAS that the program runs
+ * with is OpenBLAS (Debian's libblas.so.3 alternative openblas-pthread),
+ * NULL with the reference BLAS or another one. */
+extern void openblas_set_num_threads(int n) __attribute__((weak));
+
+void cli_blas_single_thread(void) {
+  if (openblas_set_num_threads) openblas_set_num_threads(1);
+}

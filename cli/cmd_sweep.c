@@ -278,6 +278,9 @@ int cmd_sweep(int argc, char **argv) {
 #else
   threads = 1;
 #endif
+  /* several points at once: their dense algebra (CHOLMOD's BLAS) on one
+   * thread each, not a BLAS thread pool per point (docs/user/sweep.md) */
+  if (threads * nranks > 1) cli_blas_single_thread();
   if (master) {
     fprintf(stderr, "tpjb sweep: %d points (", np);
     for (int i = 0; i < tpjb_io_sweep_n_keys(sw); i++)
