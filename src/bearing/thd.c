@@ -1048,11 +1048,23 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
   if (!converged) {
     res->converged = 0;
     res->status = TPJB_ERR_NOT_CONVERGED;
+    /* where: the pad whose film changed most in the last iteration, and
+     * whether it is lifting off (thd.md §1.3) */
+    int wp = 0;
+    for (int i = 1; i < n; i++)
+      if (t->er[i].dT_max > t->er[wp].dT_max) wp = i;
+    const double Fp = hypot(res->pads[wp].Q[TPJB_Q_EX], res->pads[wp].Q[TPJB_Q_EY]);
+    const double W = hypot(res->load[0], res->load[1]);
     return TPJB_ERROR(ctx, TPJB_ERR_NOT_CONVERGED,
                       "THD: no convergence in %d iterations, max |dT| = %.3g K "
                       "(tolerance %.3g K = thd_tol %.3g x the film's "
-                      "temperature rise)",
-                      sp->thd_max_iter, dT, sp->thd_tol * rise_last, sp->thd_tol);
+                      "temperature rise); the film of pad %d changed most "
+                      "(%.3g K), its film force %.3g N of the bearing's %.3g N%s",
+                      sp->thd_max_iter, dT, sp->thd_tol * rise_last, sp->thd_tol,
+                      wp + 1, t->er[wp].dT_max, Fp, W,
+                      Fp < 0.01 * W ? ": a pad lifting off (docs/theory/thd.md "
+                                      "section 1.3)"
+                                    : "");
   }
   if (any_starved)
     return TPJB_ERROR(ctx, TPJB_WARN_STARVATION,

@@ -294,6 +294,11 @@ static void test_not_converged(void) {
   CHECK(!r.converged);
   CHECK(r.thd_iterations == 2 && r.thd_history[1] > 0.0);
   CHECK(isfinite(r.T_max) && isfinite(r.h_min));
+  /* the message names the pad whose film changed most; both pads of the
+   * DTU rig carry load, so none is said to be lifting off */
+  CHECK(strstr(tpjb_ctx_message(ctx), "the film of pad ") != NULL);
+  CHECK(strstr(tpjb_ctx_message(ctx), "lifting off") == NULL);
+  tpjb_ctx_clear(ctx);
   tpjb_bearing_destroy(&b);
 }
 
