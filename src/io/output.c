@@ -315,6 +315,12 @@ void tpjb_io_summary_print(FILE *out, const tpjb_case *c,
       fprintf(out, "  TEHD            clearance change %.4g um (hot C_b %.4g um), journal growth %.4g um, pads set up in %.3g s\n",
               1e6 * r->clearance_change, 1e6 * r->hot_clearance,
               1e6 * r->growth_journal, r->solid_setup_time);
+    if (c->model.level >= TPJB_LEVEL_TEHD && c->tehd.reduction == TPJB_SOLID_MODAL)
+      fprintf(out, "  modal pads      %d Ritz vectors, error %.2g %% of the face "
+                   "displacement against the full model%s\n",
+              c->tehd.modes, 100.0 * r->modal_error,
+              r->modal_error > 0.02 ? " (above 2 %: raise tehd.modes, docs/theory/tehd.md 2)"
+                                    : "");
   }
   fprintf(out, "  h_min           %.4g um\n", 1e6 * r->h_min);
   fprintf(out, "  p_max           %.4g MPa\n", 1e-6 * r->p_max);

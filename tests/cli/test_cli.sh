@@ -112,6 +112,16 @@ check thd-starvation 0 "$TPJB" run dtu-two-pad --set model.level=thd --set mesh.
   --set mesh.axial=10 --set mesh.film=8 --set "model.mixing={form: carry_over, carry_over: 1}"
 grep -q "warning: THD: a pad needs more oil" "$tmp/err" || { fails=$((fails+1)); echo "FAIL starvation warning"; }
 grep -q "starvation risk" "$tmp/out" || { fails=$((fails+1)); echo "FAIL starvation in the table"; }
+# the modal pad model's error in the printed summary, with a request for
+# more Ritz vectors above 2 % (3.8 % at 20000 rpm with 16, 0.95 % at
+# 8000 rpm: docs/theory/tehd.md section 2)
+check tehd-modal-20k 0 "$TPJB" run florence-five-pad-tehd --set operating.speed="20000 rpm" \
+  --set tehd.reduction=modal
+grep -q "modal pads      16 Ritz vectors, error 3.8 %.*raise tehd.modes" "$tmp/out" \
+  || { fails=$((fails+1)); echo "FAIL modal error request"; }
+check tehd-modal-8k 0 "$TPJB" run florence-five-pad-tehd --set tehd.reduction=modal
+grep -q "modal pads      16 Ritz vectors, error 0.95 %" "$tmp/out" && ! grep -q "raise tehd.modes" "$tmp/out" \
+  || { fails=$((fails+1)); echo "FAIL modal error line"; }
 # exit 4: journal outside the clearance in given-position mode
 check no-solution 4 "$TPJB" run tests/cli/position-outside.yaml
 # exit 2: bad input through the run command too
