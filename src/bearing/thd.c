@@ -821,6 +821,20 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     mech_fact += res->factorizations;
     mech_solves += res->reynolds_solves;
     if (st < 0) break;
+    if (t->tehd && t->stage2 && adiabatic && c->tehd.journal_thermal) {
+      /* the runaway of tehd.md §4: the growing journal thins the film to
+       * metal contact (below 1 % of the clearance, under any real surface
+       * roughness) */
+      const tpjb_pad_params *p0 = &c->bearing.pads[0];
+      const double Cb = p0->Cp * (1.0 - p0->preload);
+      if (res->h_min < 0.01 * Cb) {
+        st = TPJB_ERROR(ctx, TPJB_ERR_NO_SOLUTION,
+                        "TEHD: the film thinned to h_min = %.3g um, below 1 %% "
+                        "of the clearance C_b = %.3g um (metal contact)",
+                        1e6 * res->h_min, 1e6 * Cb);
+        break;
+      }
+    }
     if (pin_flipping(B, t, it == 1, ctx) < 0) {
       st = TPJB_ERR_INPUT;
       break;
