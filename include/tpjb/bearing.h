@@ -220,6 +220,10 @@ typedef struct {
                              (docs/theory/thd.md §1.2) */
   double pinned_pressure; /* Pa, the most pressure such a cell misses
                              (tpjb_reynolds_stats.pinned_pressure) */
+  int held;               /* THD/TEHD: a pad lifting off, its tilt and its
+                             cavitation set held by the outer iteration
+                             (docs/theory/thd.md §1.3); its tilt moment is
+                             then not balanced (tilt_moment_Nm) */
   int unloaded;           /* 1: no pressure above the groove pressure */
   int unstable;           /* 1: loaded, but its tilt equilibrium is unstable
                              (dQ_TILT/dtilt >= 0), or held unloaded where

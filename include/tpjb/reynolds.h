@@ -169,9 +169,10 @@ typedef struct {
    * docs/theory/reynolds.md §3.8) */
   int n_pinned;             /* last solve: pinned cells */
   double pinned_pressure;   /* last solve: max over pinned cells of
-                               -r_c / a_cc, Pa, >= 0: the pressure a pinned
+                               -r_c / a_cc (held cavitated) or p_cav - p
+                               (held free), Pa, >= 0: the pressure a pinned
                                cell misses (one Jacobi step; 0 when every
-                               pinned cell would stay cavitated); at most
+                               pinned cell would keep its side); at most
                                1e-3 of the largest |p - p_cav|: a cell
                                missing more is released (not degenerate) */
   long pins_released;       /* such releases since create */
@@ -217,6 +218,13 @@ void tpjb_reynolds_reset(tpjb_reynolds *r);
  * misses is reported in stats.pinned_pressure. Pins stay until
  * tpjb_reynolds_unpin_all; they survive tpjb_reynolds_reset. */
 int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx);
+/* Hold a cell in the full film (its pressure solved, never set to p_cav)
+ * in every later solve; the pressure it falls below p_cav counts in
+ * stats.pinned_pressure (thd.md §1.3 freezes a lifting pad's set so). */
+int tpjb_reynolds_pin_free(tpjb_reynolds *r, int cell, tpjb_ctx *ctx);
+/* Pin every cell on the side of the last solve, never released: the set
+ * is frozen (its complementarity misses in stats.pinned_pressure). */
+int tpjb_reynolds_freeze_set(tpjb_reynolds *r, tpjb_ctx *ctx);
 void tpjb_reynolds_unpin_all(tpjb_reynolds *r);
 /* n flags, 1 = pinned (borrowed). */
 const unsigned char *tpjb_reynolds_pinned(const tpjb_reynolds *r);

@@ -10,6 +10,10 @@ struct tpjb__thd;
 struct tpjb__thd **tpjb__bearing_thd_slot(tpjb_bearing *b);
 const tpjb_lubricant *tpjb__bearing_lubricant(const tpjb_bearing *b);
 tpjb_ctx *tpjb__bearing_ctx(const tpjb_bearing *b); /* the creating one */
+/* Hold tilting pad i at its current state (tilt, pivot deflection,
+ * pitch), solved as a fixed pad in the following mechanical solves, or
+ * release it (thd.md §1.3). Returns 1 when the state changed, else 0. */
+int tpjb__bearing_hold_pad(tpjb_bearing *b, int i, int hold);
 int tpjb__bearing_solve_mech(tpjb_bearing *b, tpjb_ctx *ctx,
                              tpjb_bearing_result *res);
 

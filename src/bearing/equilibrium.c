@@ -40,6 +40,10 @@ struct tpjb_bearing {
   tpjb_pad_eval ev[TPJB_MAX_PADS];
   int has_state;
   int frozen[TPJB_MAX_PADS];         /* unloaded pad: its DOFs held fixed */
+  int held[TPJB_MAX_PADS];           /* tilting pad held at its state by the
+                                        THD iteration (thd.md §1.3), solved
+                                        as a fixed pad: c.bearing.pads[i]
+                                        .tilt_free cleared meanwhile */
   int journal_fixed;                 /* journal held although the load is
                                         given (no journal unknowns) */
   tpjb_ctx *err;                     /* where the current solve reports */
@@ -226,6 +230,7 @@ static void initial_state(tpjb_bearing *B) {
   memset(B->frozen, 0, sizeof B->frozen);
   for (int i = 0; i < B->n_pads; i++) {
     const tpjb_pad_params *pp = &c->bearing.pads[i];
+    if (B->held[i]) continue;
     B->pad_q[i][0] = B->pad_q[i][1] = B->pad_q[i][2] = 0.0;
     if (!pp->tilt_free) continue;
     double tp = pp->theta_lead + dir * pp->offset * pp->arc;
@@ -1523,6 +1528,15 @@ tpjb_pad *tpjb_bearing_pad(tpjb_bearing *b, int pad) {
   return pad >= 0 && pad < b->n_pads ? b->pads[pad] : NULL;
 }
 int tpjb_bearing_half(const tpjb_bearing *b) { return b->half; }
+
+int tpjb__bearing_hold_pad(tpjb_bearing *B, int i, int hold) {
+  if (i < 0 || i >= B->n_pads || !B->held[i] == !hold) return 0;
+  if (hold && !B->c.bearing.pads[i].tilt_free) return 0;
+  B->held[i] = hold ? 1 : 0;
+  B->c.bearing.pads[i].tilt_free = !hold;
+  build_map(B);
+  return 1;
+}
 void tpjb_bearing_pad_state(const tpjb_bearing *b, int pad,
                             double q[TPJB_Q_COUNT]) {
   pad_state(b, pad, q);

@@ -58,7 +58,15 @@ struct tpjb__thd {
    * last outer iteration's mechanical solve and the number of times each
    * cell changed side since the solve began */
   unsigned char *cav_prev[TPJB_MAX_PADS], *flips[TPJB_MAX_PADS];
+  int held[TPJB_MAX_PADS]; /* lifting pad held (thd.md §1.3) */
 };
+
+/* A pad lifting off (thd.md §1.3): when the outer iteration has not
+ * converged after THD_HOLD_AFTER iterations and the pad whose film changes
+ * most carries less than THD_HOLD_LOAD of the most loaded pad's force, its
+ * tilt and its cavitation set are held for the rest of the solve. */
+#define THD_HOLD_AFTER 30
+#define THD_HOLD_LOAD 0.01
 
 /* A cell whose cavitation state has changed this many times in one solve
  * (back and forth twice) is held cavitated for the rest of it. */
@@ -760,6 +768,25 @@ static int pin_flipping(tpjb_bearing *B, struct tpjb__thd *t, int first,
   return pinned;
 }
 
+/* Hold the pad lifting off (THD_HOLD_AFTER): its tilt (a fixed pad in the
+ * equilibrium) and its cavitation set, each cell pinned on its present
+ * side. Returns 1 when a pad was held, 0 when none, < 0 on error. */
+static int hold_lifting(tpjb_bearing *B, struct tpjb__thd *t,
+                        const tpjb_bearing_result *res, tpjb_ctx *ctx) {
+  int wp = 0;
+  double Fmax = 0.0;
+  for (int i = 0; i < t->n_pads; i++) {
+    if (t->er[i].dT_max > t->er[wp].dT_max) wp = i;
+    Fmax = fmax(Fmax, hypot(res->pads[i].Q[TPJB_Q_EX], res->pads[i].Q[TPJB_Q_EY]));
+  }
+  const double Fp = hypot(res->pads[wp].Q[TPJB_Q_EX], res->pads[wp].Q[TPJB_Q_EY]);
+  if (t->held[wp] || !(Fp < THD_HOLD_LOAD * Fmax)) return 0;
+  if (!tpjb__bearing_hold_pad(B, wp, 1)) return 0; /* not a tilting pad */
+  t->held[wp] = 1;
+  int st = tpjb_reynolds_freeze_set(tpjb_pad_reynolds(tpjb_bearing_pad(B, wp)), ctx);
+  return st < 0 ? st : 1;
+}
+
 int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
   const tpjb_case *c = tpjb_bearing_case(B);
   const tpjb_solver_params *sp = &c->solver;
@@ -805,7 +832,9 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     history_predict(B, t, &c->operating, Ts);
   }
   if (!adiabatic) t->T_journal = c->operating.T_journal;
-  for (int i = 0; i < n; i++) { /* pins belong to one solve */
+  for (int i = 0; i < n; i++) { /* pins and holds belong to one solve */
+    tpjb__bearing_hold_pad(B, i, 0);
+    t->held[i] = 0;
     tpjb_reynolds_unpin_all(tpjb_pad_reynolds(tpjb_bearing_pad(B, i)));
     const tpjb_reynolds_grid *g = tpjb_reynolds_grid_of(
         tpjb_pad_reynolds(tpjb_bearing_pad(B, i)));
@@ -936,7 +965,15 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
       if (st < 0) converged = 0;
       break;
     }
+    if (it >= THD_HOLD_AFTER && !(t->tehd && !t->stage2) &&
+        hold_lifting(B, t, res, ctx) < 0) {
+      st = TPJB_ERR_INPUT;
+      break;
+    }
   }
+  /* the bearing's own pads are free again (coefficients, later solves);
+   * the state stays where it was held */
+  for (int i = 0; i < n; i++) tpjb__bearing_hold_pad(B, i, 0);
   if (it > sp->thd_max_iter) it = sp->thd_max_iter;
   if (converged && !t->tehd) history_push(t, &c->operating);
   if (st == TPJB_ERR_NO_SOLUTION && t->tehd && t->stage2 && adiabatic &&
@@ -983,6 +1020,7 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     pr->heat_pad = w * er->heat_pad;
     pr->heat_closure = w * er->closure;
     pr->starved = t->starved[i];
+    pr->held = t->held[i];
     {
       const tpjb_reynolds_stats *rs =
           tpjb_reynolds_stats_of(tpjb_pad_reynolds(tpjb_bearing_pad(B, i)));

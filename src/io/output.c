@@ -250,6 +250,7 @@ char *tpjb_io_summary_json(const tpjb_case *c, const tpjb_bearing_result *r,
     if (is_thd(c)) {
       json_object_set_new(po, "pinned_cells", json_integer(p->n_pinned));
       json_object_set_new(po, "pinned_pressure_Pa", num(p->pinned_pressure));
+      json_object_set_new(po, "held", json_boolean(p->held));
     }
     json_object_set_new(po, "unloaded", json_boolean(p->unloaded));
     json_object_set_new(po, "unstable", json_boolean(p->unstable));
@@ -347,7 +348,14 @@ void tpjb_io_summary_print(FILE *out, const tpjb_case *c,
               p->dissipation, p->starved ? "  starvation risk" : "");
     }
     for (int i = 0; i < r->n_pads; i++)
-      if (r->pads[i].n_pinned > 0)
+      if (r->pads[i].held)
+        fprintf(out, "  lifting off     pad %d: its tilt and cavitation set held by the "
+                     "THD iteration (film force %.3g N, tilt moment %.3g N m, "
+                     "cells missing at most %.3g Pa; docs/theory/thd.md 1.3)\n",
+                i + 1, hypot(r->pads[i].Q[TPJB_Q_EX], r->pads[i].Q[TPJB_Q_EY]),
+                r->pads[i].Q[TPJB_Q_TILT], r->pads[i].pinned_pressure);
+    for (int i = 0; i < r->n_pads; i++)
+      if (r->pads[i].n_pinned > 0 && !r->pads[i].held)
         fprintf(out, "  cavitation      pad %d: %d degenerate cell%s held cavitated, "
                      "missing at most %.3g Pa (docs/theory/thd.md 1.2)\n",
                 i + 1, r->pads[i].n_pinned, r->pads[i].n_pinned > 1 ? "s" : "",

@@ -433,13 +433,35 @@ void tpjb_reynolds_reset(tpjb_reynolds *r) {
   if (r) r->warm = r->hinted = 0;
 }
 
-int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
+/* pin flags (R22): the side a cell is held on, and PIN_KEEP: never
+ * released (a frozen set) */
+enum { PIN_CAV = 1, PIN_FREE = 2, PIN_SIDE = 3, PIN_KEEP = 4 };
+
+static int pin_cell(tpjb_reynolds *r, int cell, unsigned char state,
+                    tpjb_ctx *ctx) {
   if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
   if (cell < 0 || cell >= r->n)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "reynolds: cell %d to pin outside 0..%d", cell, r->n - 1);
   if (!r->pin[cell]) r->n_pinned++;
-  r->pin[cell] = 1;
+  r->pin[cell] = state;
+  return TPJB_SUCCESS;
+}
+
+int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
+  return pin_cell(r, cell, PIN_CAV, ctx);
+}
+
+int tpjb_reynolds_pin_free(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
+  return pin_cell(r, cell, PIN_FREE, ctx);
+}
+
+int tpjb_reynolds_freeze_set(tpjb_reynolds *r, tpjb_ctx *ctx) {
+  if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
+  for (int c = 0; c < r->n; c++) {
+    if (!r->pin[c]) r->n_pinned++;
+    r->pin[c] = (r->cav[c] ? PIN_CAV : PIN_FREE) | PIN_KEEP;
+  }
   return TPJB_SUCCESS;
 }
 
@@ -1186,7 +1208,8 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
   else
     memset(r->cavw, 0, (size_t)n); /* first solve: full film */
   if (r->n_pinned) /* (R22) pinned cells are cavitated in every iterate */
-    for (int c = 0; c < n; c++) r->cavw[c] |= r->pin[c];
+    for (int c = 0; c < n; c++)
+      if (r->pin[c]) r->cavw[c] = (r->pin[c] & PIN_SIDE) == PIN_CAV;
 
   r->sens_per_solve = r->sens_count; /* (R16) */
   r->sens_count = 0;
@@ -1248,10 +1271,22 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
     changes = 0;
     for (int c = 0; c < n; c++) {
       const unsigned char was = r->cavw[c];
-      if (r->pin[c] && -r->rw[c] > TPJB__REYNOLDS_PIN_RELEASE * pscale * r->diag[c]) {
-        r->pin[c] = 0; /* (R22) not degenerate: the cell wants to be free */
+      /* (R22) a pinned cell that is not degenerate is released: held
+       * cavitated it would take a pressure, held free it is below p_cav,
+       * by more than the release fraction of the pressure scale */
+      const double rel = TPJB__REYNOLDS_PIN_RELEASE * pscale;
+      const unsigned char side = r->pin[c] & PIN_SIDE;
+      if (!(r->pin[c] & PIN_KEEP) &&
+          ((side == PIN_CAV && -r->rw[c] > rel * r->diag[c]) ||
+           (side == PIN_FREE && p_cav - r->pw[c] > rel))) {
+        r->pin[c] = 0;
         r->n_pinned--;
         r->stats.pins_released++;
+      }
+      if ((r->pin[c] & PIN_SIDE) == PIN_FREE) { /* held free */
+        if (was) changes++, hash ^= zkey(c), size--;
+        r->cavw[c] = 0;
+        continue;
       }
       r->cavw[c] = was ? (monotone || r->pin[c] ||
                           !(r->rw[c] < -tau * r->diag[c]))
@@ -1294,6 +1329,8 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
           if (r->pin[c] && r->rw[c] < 0.0) /* (R22) */
             pin_dual = fmax(pin_dual, -r->rw[c] / r->diag[c]);
         } else {
+          if (r->pin[c] && r->pw[c] < p_cav) /* (R22) held free */
+            pin_dual = fmax(pin_dual, p_cav - r->pw[c]);
           res = fmax(res, fabs(r->rw[c]));
         }
       }

@@ -649,6 +649,51 @@ static void pinned_cells(tpjb_ctx *ctx) {
   CHECK(tpjb_reynolds_pinned(r)[cpeak] == 0);
   CHECK(max_diff(tpjb_reynolds_pressure(r), p0, n) <= 1e-9 * pmax);
 
+  /* (e) the set frozen (tpjb_reynolds_freeze_set): a film moved so far
+   * that its own set differs keeps the frozen one; every cell misses at
+   * most what stats.pinned_pressure says: -r_c / a_cc on the cavitated
+   * cells, p_cav - p on the full-film ones (both recomputed here) */
+  tpjb_reynolds_unpin_all(r);
+  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  unsigned char *set0 = malloc((size_t)n);
+  memcpy(set0, tpjb_reynolds_cavitated(r), (size_t)n);
+  CHECK_STATUS(tpjb_reynolds_freeze_set(r, ctx), TPJB_SUCCESS);
+  journal_film moved = film;
+  moved.eps *= 0.8;
+  moved.theta0 += 0.05;
+  fill_journal(&grid, &moved, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
+               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
+  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK(memcmp(set0, tpjb_reynolds_cavitated(r), (size_t)n) == 0);
+  CHECK(st->n_pinned == n);
+  {
+    const double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
+    const double *pf = tpjb_reynolds_pressure(r);
+    residual_from_fluxes(r, tpjb_reynolds_s(r), qx, qz, res);
+    double worst = 0.0, pm = 0.0;
+    for (int c = 0; c < n; c++) {
+      const int i = c % nx, j = c / nx, nz = grid.nz;
+      const int fw = i + (nx + 1) * j, fs = i + nx * j;
+      /* a_cc: the faces' conductances, half cells at the edges */
+      const double acc = kx[fw] * dz / (i == 0 ? 0.5 * dx : dx) +
+                         kx[fw + 1] * dz / (i == nx - 1 ? 0.5 * dx : dx) +
+                         kz[fs] * dx / (j == 0 ? 0.5 * dz : dz) +
+                         kz[fs + nx] * dx / (j == nz - 1 ? 0.5 * dz : dz);
+      worst = fmax(worst, set0[c] ? -res[c] / acc : bc.p_cav - pf[c]);
+      pm = fmax(pm, pf[c]);
+    }
+    const double missed = st->pinned_pressure;
+    printf("frozen set: the moved film misses at most %.4g Pa (%.2g of its "
+           "p_max), recomputed %.4g Pa\n", missed, missed / pm, worst);
+    CHECK(missed > 0.0);
+    CHECK_CLOSE(missed, worst, 1e-9, 0);
+    /* the moved film's own set differs */
+    tpjb_reynolds_unpin_all(r);
+    CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+    CHECK(memcmp(set0, tpjb_reynolds_cavitated(r), (size_t)n) != 0);
+  }
+  free(set0);
+
   /* (d) outside the grid */
   CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, n, ctx), TPJB_ERR_INPUT);
   tpjb_ctx_clear(ctx);
