@@ -218,12 +218,10 @@ void tpjb_reynolds_reset(tpjb_reynolds *r);
  * misses is reported in stats.pinned_pressure. Pins stay until
  * tpjb_reynolds_unpin_all; they survive tpjb_reynolds_reset. */
 int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx);
-/* Hold a cell in the full film (its pressure solved, never set to p_cav)
- * in every later solve; the pressure it falls below p_cav counts in
- * stats.pinned_pressure (thd.md §1.3 freezes a lifting pad's set so). */
-int tpjb_reynolds_pin_free(tpjb_reynolds *r, int cell, tpjb_ctx *ctx);
 /* Pin every cell on the side of the last solve, never released: the set
- * is frozen (its complementarity misses in stats.pinned_pressure). */
+ * is frozen (thd.md §1.3). A full-film cell then keeps its solved
+ * pressure even below p_cav; the complementarity misses (p_cav - p, or
+ * -r_c / a_cc) count in stats.pinned_pressure. */
 int tpjb_reynolds_freeze_set(tpjb_reynolds *r, tpjb_ctx *ctx);
 void tpjb_reynolds_unpin_all(tpjb_reynolds *r);
 /* n flags, 1 = pinned (borrowed). */

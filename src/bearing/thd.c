@@ -768,18 +768,28 @@ static int pin_flipping(tpjb_bearing *B, struct tpjb__thd *t, int first,
   return pinned;
 }
 
-/* Hold the pad lifting off (THD_HOLD_AFTER): its tilt (a fixed pad in the
- * equilibrium) and its cavitation set, each cell pinned on its present
- * side. Returns 1 when a pad was held, 0 when none, < 0 on error. */
-static int hold_lifting(tpjb_bearing *B, struct tpjb__thd *t,
-                        const tpjb_bearing_result *res, tpjb_ctx *ctx) {
+/* The pad whose film changed most in the last outer iteration, its film
+ * force *Fp and the most loaded pad's *Fmax (N): it is lifting off when
+ * *Fp < THD_HOLD_LOAD *Fmax (thd.md §1.3). */
+static int worst_pad(const struct tpjb__thd *t, const tpjb_bearing_result *res,
+                     double *Fp, double *Fmax) {
   int wp = 0;
-  double Fmax = 0.0;
+  *Fmax = 0.0;
   for (int i = 0; i < t->n_pads; i++) {
     if (t->er[i].dT_max > t->er[wp].dT_max) wp = i;
-    Fmax = fmax(Fmax, hypot(res->pads[i].Q[TPJB_Q_EX], res->pads[i].Q[TPJB_Q_EY]));
+    *Fmax = fmax(*Fmax, hypot(res->pads[i].Q[TPJB_Q_EX], res->pads[i].Q[TPJB_Q_EY]));
   }
-  const double Fp = hypot(res->pads[wp].Q[TPJB_Q_EX], res->pads[wp].Q[TPJB_Q_EY]);
+  *Fp = hypot(res->pads[wp].Q[TPJB_Q_EX], res->pads[wp].Q[TPJB_Q_EY]);
+  return wp;
+}
+
+/* Hold the pad lifting off (THD_HOLD_AFTER): its tilt (a fixed pad in the
+ * equilibrium) and its cavitation set, frozen. Returns 1 when a pad was
+ * held, 0 when none, < 0 on error. */
+static int hold_lifting(tpjb_bearing *B, struct tpjb__thd *t,
+                        const tpjb_bearing_result *res, tpjb_ctx *ctx) {
+  double Fp, Fmax;
+  const int wp = worst_pad(t, res, &Fp, &Fmax);
   if (t->held[wp] || !(Fp < THD_HOLD_LOAD * Fmax)) return 0;
   if (!tpjb__bearing_hold_pad(B, wp, 1)) return 0; /* not a tilting pad */
   t->held[wp] = 1;
@@ -1102,21 +1112,19 @@ int tpjb__thd_solve(tpjb_bearing *B, tpjb_ctx *ctx, tpjb_bearing_result *res) {
     res->status = TPJB_ERR_NOT_CONVERGED;
     /* where: the pad whose film changed most in the last iteration, and
      * whether it is lifting off (thd.md §1.3) */
-    int wp = 0;
-    for (int i = 1; i < n; i++)
-      if (t->er[i].dT_max > t->er[wp].dT_max) wp = i;
-    const double Fp = hypot(res->pads[wp].Q[TPJB_Q_EX], res->pads[wp].Q[TPJB_Q_EY]);
-    const double W = hypot(res->load[0], res->load[1]);
+    double Fp, Fmax;
+    const int wp = worst_pad(t, res, &Fp, &Fmax);
     return TPJB_ERROR(ctx, TPJB_ERR_NOT_CONVERGED,
                       "THD: no convergence in %d iterations, max |dT| = %.3g K "
                       "(tolerance %.3g K = thd_tol %.3g x the film's "
                       "temperature rise); the film of pad %d changed most "
-                      "(%.3g K), its film force %.3g N of the bearing's %.3g N%s",
+                      "(%.3g K), its film force %.3g N against the most "
+                      "loaded pad's %.3g N%s",
                       sp->thd_max_iter, dT, sp->thd_tol * rise_last, sp->thd_tol,
-                      wp + 1, t->er[wp].dT_max, Fp, W,
-                      Fp < 0.01 * W ? ": a pad lifting off (docs/theory/thd.md "
-                                      "section 1.3)"
-                                    : "");
+                      wp + 1, t->er[wp].dT_max, Fp, Fmax,
+                      Fp < THD_HOLD_LOAD * Fmax
+                          ? ": a pad lifting off (docs/theory/thd.md section 1.3)"
+                          : "");
   }
   if (any_starved)
     return TPJB_ERROR(ctx, TPJB_WARN_STARVATION,

@@ -433,34 +433,25 @@ void tpjb_reynolds_reset(tpjb_reynolds *r) {
   if (r) r->warm = r->hinted = 0;
 }
 
-/* pin flags (R22): the side a cell is held on, and PIN_KEEP: never
- * released (a frozen set) */
-enum { PIN_CAV = 1, PIN_FREE = 2, PIN_SIDE = 3, PIN_KEEP = 4 };
+/* pin values (R22): held cavitated (released when not degenerate), or
+ * frozen on either side by tpjb_reynolds_freeze_set (never released) */
+enum { PIN_CAV = 1, PIN_FROZEN_CAV = 2, PIN_FROZEN_FREE = 3 };
 
-static int pin_cell(tpjb_reynolds *r, int cell, unsigned char state,
-                    tpjb_ctx *ctx) {
+int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
   if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
   if (cell < 0 || cell >= r->n)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "reynolds: cell %d to pin outside 0..%d", cell, r->n - 1);
   if (!r->pin[cell]) r->n_pinned++;
-  r->pin[cell] = state;
+  r->pin[cell] = PIN_CAV;
   return TPJB_SUCCESS;
-}
-
-int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
-  return pin_cell(r, cell, PIN_CAV, ctx);
-}
-
-int tpjb_reynolds_pin_free(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
-  return pin_cell(r, cell, PIN_FREE, ctx);
 }
 
 int tpjb_reynolds_freeze_set(tpjb_reynolds *r, tpjb_ctx *ctx) {
   if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
   for (int c = 0; c < r->n; c++) {
     if (!r->pin[c]) r->n_pinned++;
-    r->pin[c] = (r->cav[c] ? PIN_CAV : PIN_FREE) | PIN_KEEP;
+    r->pin[c] = r->cav[c] ? PIN_FROZEN_CAV : PIN_FROZEN_FREE;
   }
   return TPJB_SUCCESS;
 }
@@ -1209,7 +1200,7 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
     memset(r->cavw, 0, (size_t)n); /* first solve: full film */
   if (r->n_pinned) /* (R22) pinned cells are cavitated in every iterate */
     for (int c = 0; c < n; c++)
-      if (r->pin[c]) r->cavw[c] = (r->pin[c] & PIN_SIDE) == PIN_CAV;
+      if (r->pin[c]) r->cavw[c] = r->pin[c] != PIN_FROZEN_FREE;
 
   r->sens_per_solve = r->sens_count; /* (R16) */
   r->sens_count = 0;
@@ -1271,23 +1262,15 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
     changes = 0;
     for (int c = 0; c < n; c++) {
       const unsigned char was = r->cavw[c];
-      /* (R22) a pinned cell that is not degenerate is released: held
-       * cavitated it would take a pressure, held free it is below p_cav,
-       * by more than the release fraction of the pressure scale */
-      const double rel = TPJB__REYNOLDS_PIN_RELEASE * pscale;
-      const unsigned char side = r->pin[c] & PIN_SIDE;
-      if (!(r->pin[c] & PIN_KEEP) &&
-          ((side == PIN_CAV && -r->rw[c] > rel * r->diag[c]) ||
-           (side == PIN_FREE && p_cav - r->pw[c] > rel))) {
+      /* (R22) a cell held cavitated that would take more than the
+       * release fraction of the pressure scale is not degenerate: freed */
+      if (r->pin[c] == PIN_CAV &&
+          -r->rw[c] > TPJB__REYNOLDS_PIN_RELEASE * pscale * r->diag[c]) {
         r->pin[c] = 0;
         r->n_pinned--;
         r->stats.pins_released++;
       }
-      if ((r->pin[c] & PIN_SIDE) == PIN_FREE) { /* held free */
-        if (was) changes++, hash ^= zkey(c), size--;
-        r->cavw[c] = 0;
-        continue;
-      }
+      if (r->pin[c] == PIN_FROZEN_FREE) continue; /* never in the set */
       r->cavw[c] = was ? (monotone || r->pin[c] ||
                           !(r->rw[c] < -tau * r->diag[c]))
                        : r->pw[c] < p_cav;
