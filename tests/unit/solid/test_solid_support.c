@@ -24,6 +24,14 @@ static tpjb_ctx *ctx;
  * displacement without it, p t / E, at every cell; the nodal field
  * without delta. Then the stiffness changed to 2.5 K (low-rank update,
  * no refactorization) gives p A/(2.5 K) with the same elastic field. */
+/* The pad on Winkler springs of 1e8 N/m in all, their stiffness variable
+ * (updated without refactorization). */
+static void on_springs(tpjb_solid_params *p) {
+  p->support = TPJB_SOLID_SUPPORT_CONTACT;
+  p->support_stiffness = 1e8;
+  p->support_variable = 1;
+}
+
 static void test_block(void) {
   tpjb_solid_params p;
   tpjb_solid_params_default(&p);
@@ -35,9 +43,7 @@ static void test_block(void) {
   p.pivot_frac = 0.5;
   p.patch_theta = 1.0; /* the whole back face */
   p.patch_z = 1.0;
-  p.support = TPJB_SOLID_SUPPORT_CONTACT;
-  p.support_stiffness = 1e8;
-  p.support_variable = 1;
+  on_springs(&p);
   tpjb__solid_options o;
   tpjb__solid_options_default(&o);
   o.box = 1;
@@ -113,14 +119,11 @@ static void test_rigid_block(void) {
   tpjb_solid_params p;
   five_pad_params(&p);
   p.body.E *= 1e4;
-  p.support = TPJB_SOLID_SUPPORT_CONTACT;
-  p.support_stiffness = 1e8;
-  p.support_variable = 1;
+  on_springs(&p);
   tpjb_solid *s = NULL;
   CHECK_STATUS(tpjb_solid_create(&p, ctx, &s), 0);
   const int nc = p.n_theta * p.n_z;
-  double *pr = malloc(sizeof(double) * nc), *w = malloc(sizeof(double) * nc),
-         *w2 = malloc(sizeof(double) * nc);
+  double *pr = malloc(sizeof(double) * nc), *w = malloc(sizeof(double) * nc);
   const double P = 2e6, F = radial_resultant(&p, P);
   for (int c = 0; c < nc; c++) pr[c] = P;
   CHECK_STATUS(tpjb_solid_deform(s, pr, 293.15, w, ctx), 0);
@@ -144,7 +147,6 @@ static void test_rigid_block(void) {
   }
   free(pr);
   free(w);
-  free(w2);
   tpjb_solid_destroy(&s);
 }
 
@@ -164,9 +166,7 @@ static void pressure_field(const tpjb_solid_params *p, double *pr) {
 static void test_update(void) {
   tpjb_solid_params p;
   five_pad_params(&p);
-  p.support = TPJB_SOLID_SUPPORT_CONTACT;
-  p.support_stiffness = 1e8;
-  p.support_variable = 1;
+  on_springs(&p);
   tpjb_solid *s = NULL;
   CHECK_STATUS(tpjb_solid_create(&p, ctx, &s), 0);
   const int nc = p.n_theta * p.n_z;
@@ -258,9 +258,7 @@ static void test_soft_support(void) {
 static void test_modal(void) {
   tpjb_solid_params p;
   five_pad_params(&p);
-  p.support = TPJB_SOLID_SUPPORT_CONTACT;
-  p.support_stiffness = 1e8;
-  p.support_variable = 1;
+  on_springs(&p);
   p.reduction = TPJB_SOLID_MODAL;
   tpjb_solid *s = NULL;
   CHECK_STATUS(tpjb_solid_create(&p, ctx, &s), 0);
