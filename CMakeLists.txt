@@ -77,6 +77,19 @@ target_link_libraries(tpjb_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${AMD_LIBRARY}
 add_library(tpjb_lapacke INTERFACE)
 target_include_directories(tpjb_lapacke INTERFACE ${LAPACKE_INCLUDE_DIR})
 target_link_libraries(tpjb_lapacke INTERFACE ${LAPACKE_LIBRARY} ${LAPACK_LIBRARY})
+# SUNDIALS (Debian libsundials-dev 6.x): KINSOL, IDA, CVODE with the serial
+# vector, the sparse matrix, KLU and the Krylov solvers (architecture and
+# transient: docs/dev/code.md, "Dependencies").
+find_path(SUNDIALS_INCLUDE_DIR sundials/sundials_config.h REQUIRED)
+set(TPJB_SUNDIALS_LIBS)
+foreach(lib kinsol ida cvode nvecserial sunmatrixdense sunmatrixsparse
+            sunlinsoldense sunlinsolklu sunlinsolspgmr sunlinsolspfgmr)
+  find_library(SUNDIALS_${lib}_LIBRARY sundials_${lib} REQUIRED)
+  list(APPEND TPJB_SUNDIALS_LIBS ${SUNDIALS_${lib}_LIBRARY})
+endforeach()
+add_library(tpjb_sundials INTERFACE)
+target_include_directories(tpjb_sundials INTERFACE ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(tpjb_sundials INTERFACE ${TPJB_SUNDIALS_LIBS} tpjb_suitesparse)
 add_library(tpjb_udunits INTERFACE)
 target_include_directories(tpjb_udunits INTERFACE ${UDUNITS_INCLUDE_DIR})
 target_link_libraries(tpjb_udunits INTERFACE ${UDUNITS_LIBRARY})
