@@ -117,10 +117,12 @@ add_subdirectory(src/bearing)
 add_subdirectory(src/dyncoef)
 add_subdirectory(src/rotor)
 add_subdirectory(src/io)
+add_subdirectory(src/analysis)
+add_subdirectory(src/sweep)
 
 # libtpjb: the whole library.
 add_library(tpjb INTERFACE)
-target_link_libraries(tpjb INTERFACE tpjb_io)
+target_link_libraries(tpjb INTERFACE tpjb_sweep)
 
 add_subdirectory(cli)
 # issue 17: the shared library, its install (headers, libtpjb.so, tpjb.pc,

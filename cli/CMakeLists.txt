@@ -6,13 +6,6 @@ target_compile_options(tpjb_cli PRIVATE ${TPJB_WARNINGS})
 target_link_libraries(tpjb_cli PRIVATE tpjb)
 # issue 7: rotor analyses
 target_sources(tpjb_cli PRIVATE cmd_rotor.c)
-# issue 6: plots, sweeps (OpenMP threads, MPI ranks), progress
+# issue 6: plots, sweeps (the runner and MPI ranks: src/sweep), progress
 target_sources(tpjb_cli PRIVATE cmd_plot.c cmd_sweep.c progress.c)
-if(OpenMP_C_FOUND)
-  target_compile_definitions(tpjb_cli PRIVATE TPJB_HAVE_OPENMP=1)
-  target_link_libraries(tpjb_cli PRIVATE OpenMP::OpenMP_C)
-endif()
-if(MPI_C_FOUND)
-  target_compile_definitions(tpjb_cli PRIVATE TPJB_HAVE_MPI=1)
-  target_link_libraries(tpjb_cli PRIVATE MPI::MPI_C)
-endif()
+target_link_libraries(tpjb_cli PRIVATE tpjb_sweep_mpi)

@@ -3,6 +3,7 @@
 #define TPJB_CLI_H
 
 #include "tpjb/tpjb.h"
+#include "tpjb/analysis.h"
 #include "tpjb/io.h"
 
 /* Exit codes (docs/user/cli.md "Exit codes"). */
@@ -14,9 +15,6 @@ enum {
   EXIT_NO_SOLUTION = 4,
   EXIT_OUTPUT = 5 /* an output (file, folder, stdout) cannot be written */
 };
-
-/* tpjb sweep: at most this many OpenMP threads per core (docs/user/sweep.md). */
-#define CLI_MAX_THREADS_PER_CORE 4
 
 int cmd_run(int argc, char **argv);
 int cmd_check(int argc, char **argv);
@@ -54,7 +52,7 @@ int cli_parse_list(const char *opt, const char *text, int allow_ratio,
  * BLAS linked is one that can be told so; otherwise nothing (cli_args.c). */
 void cli_blas_single_thread(void);
 
-/* Map a library status to an exit code. */
+/* Map a library status to an exit code (tpjb_analysis_exit_code). */
 int cli_exit_code(int status);
 
 /* Start writing a results folder (main.c): hold it (tpjb_io_folder_hold;

@@ -119,8 +119,8 @@ int cmd_coeffs(int argc, char **argv) {
   }
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing *b = NULL;
-  tpjb_io_coeffs_calc *calc = NULL;
-  const tpjb_io_coeffs_request rq = {freq, ratio, nf, speeds, ns, massless};
+  tpjb_analysis_coeffs *calc = NULL;
+  const tpjb_analysis_coeffs_request rq = {freq, ratio, nf, speeds, ns, massless};
   tpjb_io_folder *folder = NULL;
   int st = TPJB_SUCCESS;
   if (!c) {
@@ -128,13 +128,13 @@ int cmd_coeffs(int argc, char **argv) {
     goto done;
   }
   if ((rc = cli_case_open(&o, c, &oo, &b, ctx)) != EXIT_OK) goto done;
-  if (tpjb_io_coeffs_calc_create(c, b, &rq, &calc, ctx) < 0) {
+  if (tpjb_analysis_coeffs_create(c, b, &rq, &calc, ctx) < 0) {
     rc = EXIT_INTERNAL;
     goto done;
   }
-  const tpjb_io_coeffs *doc = tpjb_io_coeffs_calc_doc(calc);
+  const tpjb_io_coeffs *doc = tpjb_analysis_coeffs_doc(calc);
   const tpjb_bearing_result *res = doc->point.res;
-  st = tpjb_io_coeffs_calc_point(calc, ctx);
+  st = tpjb_analysis_coeffs_point(calc, ctx);
   if (st == TPJB_ERR_NOT_CONVERGED) {
     fprintf(stderr, "tpjb coeffs: %s: %s (no coefficients)\n", tpjb_strerror(st),
             tpjb_ctx_message(ctx));
@@ -146,7 +146,7 @@ int cmd_coeffs(int argc, char **argv) {
   }
   /* design warnings of the operating point (docs/user/output.md
    * "Warnings"): a physically meaningless result is exit 4 */
-  /* (computed by tpjb_io_coeffs_calc_point into res->warnings) */
+  /* (computed by tpjb_analysis_coeffs_point into res->warnings) */
   tpjb_warnings_print(stderr, "tpjb coeffs: ", &res->warnings);
   if (tpjb_warnings_fatal(&res->warnings) >= 0 && rc == EXIT_OK) rc = EXIT_NO_SOLUTION;
   if (outdir) { /* the pad fields of the case's operating point, before the table */
@@ -160,7 +160,7 @@ int cmd_coeffs(int argc, char **argv) {
   }
   /* speed table, warm-started in the order given */
   for (int k = 0; k < ns && doc->point.full; k++) {
-    int sk = tpjb_io_coeffs_calc_speed(calc, k, ctx);
+    int sk = tpjb_analysis_coeffs_speed(calc, k, ctx);
     if (sk != 0) {
       fprintf(stderr, "tpjb coeffs: speed %g Hz: %s: %s\n", speeds[k] / (2 * TPJB_PI),
               tpjb_strerror(sk), tpjb_ctx_message(ctx));
@@ -170,12 +170,7 @@ int cmd_coeffs(int argc, char **argv) {
     }
   }
   if (outdir) {
-    int so = tpjb_io_write_coeffs(outdir, doc, ctx);
-    /* the pictures are drawn from the folder's files (tpjb plot DIR) */
-    if (so >= 0 && (plots || oo.plots)) so = tpjb_io_write_plots(outdir, 0, ctx);
-    if (so >= 0 && (plots || oo.plots) && tpjb_io_is_coeffs_folder(outdir))
-      so = tpjb_io_write_coeffs_plots(outdir, 0, ctx);
-    if (so >= 0 && exports) so = tpjb_io_write_coeffs_export(outdir, doc, exports, ctx);
+    int so = tpjb_analysis_write_coeffs(outdir, doc, plots || oo.plots, exports, ctx);
     if (so < 0) {
       fprintf(stderr, "tpjb coeffs: %s\n", tpjb_ctx_message(ctx));
       rc = worse(rc, cli_exit_code(so));
@@ -191,7 +186,7 @@ int cmd_coeffs(int argc, char **argv) {
     if (outdir) printf("  results written to %s/\n", outdir);
   }
 done:
-  tpjb_io_coeffs_calc_destroy(&calc);
+  tpjb_analysis_coeffs_destroy(&calc);
   tpjb_io_folder_release(&folder);
   tpjb_bearing_destroy(&b);
   free(c);

@@ -4,7 +4,7 @@
  * and bearing loads, undamped critical speed map, damped eigenvalues over
  * speed (Campbell diagram) with the damped critical speeds, unbalance
  * response with API 684 peaks. No physics here: the library computes and
- * sequences (tpjb_io_rotor_analyse), this file prints and picks the exit
+ * sequences (tpjb_analysis_rotor_run), this file prints and picks the exit
  * code. */
 #include <math.h>
 #include <stdio.h>
@@ -58,7 +58,7 @@ int cmd_rotor(int argc, char **argv) {
     return EXIT_INTERNAL;
   }
   const double t0 = tpjb_wall_time();
-  tpjb_io_rotor_run *run = NULL;
+  tpjb_analysis_rotor *run = NULL;
   tpjb_io_rotor_case *rcase = malloc(sizeof *rcase);
   int st = rcase ? tpjb_io_rotor_read(source, sets, n_sets, rcase, ctx) : TPJB_ERR_NOMEM;
   if (st < 0) {
@@ -69,18 +69,17 @@ int cmd_rotor(int argc, char **argv) {
   for (int i = 0; i < rcase->n_warnings && i < TPJB_CASE_MAX_WARNINGS; i++)
     fprintf(stderr, "%s\n", rcase->warnings[i].message);
   tpjb_io_rotor_results d;
-  if ((st = tpjb_io_rotor_analyse(rcase, &run, &d, ctx)) < 0) goto fail;
+  if ((st = tpjb_analysis_rotor_run(rcase, &run, &d, ctx)) < 0) goto fail;
   d.timing = tpjb_wall_time() - t0;
   if (outdir) {
     tpjb_io_folder *folder = NULL;
     int fr = cli_folder_begin("rotor", outdir, 1, &folder, ctx);
-    int so = fr == EXIT_OK ? tpjb_io_write_rotor(outdir, &d, ctx) : TPJB_ERR_IO;
-    /* the plots, drawn from the folder's files as tpjb plot DIR does */
     const tpjb_io_output *oo = &rcase->output;
     if (oo->vtk || oo->report || oo->format != TPJB_FORMAT_CSV)
       fprintf(stderr, "tpjb rotor: warning: output.vtk, output.report and output.format "
                       "apply to bearing cases (ignored for a rotor case)\n");
-    if (so >= 0 && (plots || oo->plots)) so = tpjb_io_write_rotor_plots(outdir, 0, ctx);
+    int so = fr == EXIT_OK ? tpjb_analysis_write_rotor(outdir, &d, plots || oo->plots, ctx)
+                           : TPJB_ERR_IO;
     tpjb_io_folder_release(&folder);
     if (so < 0) {
       if (fr == EXIT_OK) fprintf(stderr, "tpjb rotor: %s\n", tpjb_ctx_message(ctx));
@@ -100,7 +99,7 @@ fail:
   fprintf(stderr, "tpjb rotor: %s: %s\n", tpjb_strerror(st), tpjb_ctx_message(ctx));
   rc = cli_exit_code(st);
 done:
-  tpjb_io_rotor_run_destroy(&run);
+  tpjb_analysis_rotor_destroy(&run);
   free(rcase);
   free(sets);
   tpjb_ctx_destroy(&ctx);

@@ -61,7 +61,7 @@ int cmd_run(int argc, char **argv) {
     goto done;
   }
   if ((rc = cli_case_open(&o, c, &oo, &b, ctx)) != EXIT_OK) goto done;
-  int st = tpjb_bearing_solve_static(b, ctx, res);
+  int st = tpjb_analysis_run(c, b, res, ctx);
   if (st < 0 && st != TPJB_ERR_NOT_CONVERGED) {
     fprintf(stderr, "tpjb run: %s: %s\n", tpjb_strerror(st), tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);
@@ -72,31 +72,21 @@ int cmd_run(int argc, char **argv) {
   else if (st > 0) /* a warning: the results stand, the user must see it */
     fprintf(stderr, "tpjb run: warning: %s\n", tpjb_ctx_message(ctx));
   rc = cli_exit_code(st);
-  { /* design warnings (docs/user/output.md "Warnings"): on the terminal and
-       in the summary; a physically meaningless result is exit 4 */
-    tpjb_bearing_warnings(c, res, &res->warnings, ctx);
-    tpjb_warnings_print(stderr, "tpjb run: ", &res->warnings);
-    if (tpjb_warnings_fatal(&res->warnings) >= 0 && rc == EXIT_OK)
-      rc = EXIT_NO_SOLUTION;
-  }
+  /* design warnings (docs/user/output.md "Warnings"): on the terminal and
+     in the summary; a physically meaningless result is exit 4 */
+  tpjb_warnings_print(stderr, "tpjb run: ", &res->warnings);
+  if (tpjb_warnings_fatal(&res->warnings) >= 0 && rc == EXIT_OK) rc = EXIT_NO_SOLUTION;
   {
-    char msg[1024];
-    snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(ctx));
     if (outdir) {
-      tpjb_io_folder *folder = NULL;
-      int fr = cli_folder_begin("run", outdir, 1, &folder, ctx);
-      int so = fr == EXIT_OK ? tpjb_io_write_results(outdir, c, b, res, ctx) : TPJB_ERR_IO;
-      /* issue 6: case.json, then what -o DIR gets from flags or output: */
+      /* issue 6: what -o DIR gets from the flags or the case's output: */
       oo.plots |= flags.plots;
       oo.vtk |= flags.vtk;
       oo.report |= flags.report;
       if (flags.format) oo.format = flags.format;
-      if (so >= 0) so = tpjb_io_write_case(outdir, c, ctx);
-      if (so >= 0 && oo.format == TPJB_FORMAT_HDF5)
-        so = tpjb_io_write_hdf5(outdir, c, b, res, ctx);
-      if (so >= 0 && oo.vtk) so = tpjb_io_write_vtk(outdir, c, b, res, ctx);
-      if (so >= 0 && oo.plots) so = tpjb_io_write_plots(outdir, 0, ctx);
-      if (so >= 0 && oo.report) so = tpjb_io_write_report(outdir, ctx);
+      tpjb_io_folder *folder = NULL;
+      int fr = cli_folder_begin("run", outdir, 1, &folder, ctx);
+      int so = fr == EXIT_OK ? tpjb_analysis_write_run(outdir, c, b, res, &oo, ctx)
+                             : TPJB_ERR_IO;
       tpjb_io_folder_release(&folder);
       if (so < 0) {
         if (fr == EXIT_OK) fprintf(stderr, "tpjb run: %s\n", tpjb_ctx_message(ctx));

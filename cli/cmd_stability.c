@@ -4,7 +4,9 @@
  * Rigid symmetric rotor on two identical bearings (docs/theory/
  * coefficients.md D9-D13): damped eigenvalues with the full pad degrees of
  * freedom, log decrements, whirl frequency ratio, the reduced-coefficient
- * approach at several whirl frequencies, and the onset speed. */
+ * approach at several whirl frequencies, and the onset speed. The library
+ * computes (tpjb_analysis_stability_*, defaults included); this file
+ * parses, writes the folder, prints and picks the exit code. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,7 +37,7 @@ static void stability_usage(FILE *out) {
 
 int cmd_stability(int argc, char **argv) {
   const char *source = NULL, *outdir = NULL, *mass_text = NULL, *range_text = NULL;
-  const char *freq_text = "0.25x,0.5x,0.75x,1x,1.5x,2x";
+  const char *freq_text = NULL; /* the library's default list */
   int json = 0, n_sets = 0, rc = EXIT_OK, massless = 0, onset_flag = -1;
   const char **sets = calloc((size_t)argc + 1, sizeof *sets);
   double freq[CLI_MAX_LIST], range[CLI_MAX_LIST];
@@ -57,7 +59,8 @@ int cmd_stability(int argc, char **argv) {
   outdir = o.outdir;
   json = o.json;
   n_sets = o.n_sets;
-  rc = cli_parse_list("--freq", freq_text, 1, freq, ratio, CLI_MAX_LIST, &nf);
+  const int freq_given = freq_text != NULL;
+  if (freq_given) rc = cli_parse_list("--freq", freq_text, 1, freq, ratio, CLI_MAX_LIST, &nf);
   if (rc == EXIT_OK && range_text) {
     rc = cli_parse_list("--range", range_text, 0, range, NULL, CLI_MAX_LIST, &nr);
     if (rc == EXIT_OK && (nr != 2 || !(range[1] > range[0]))) {
@@ -91,23 +94,24 @@ int cmd_stability(int argc, char **argv) {
     }
   }
   tpjb_case *c = malloc(sizeof *c);
-  tpjb_bearing_result *res = calloc(1, sizeof *res);
-  tpjb_dyncoef_full *full = calloc(1, sizeof *full);
-  tpjb_stability *modes = calloc(1, sizeof *modes), *sync = calloc(1, sizeof *sync);
-  tpjb_stability *iter = calloc(1, sizeof *iter);
-  tpjb_dyncoef_reduced *red = calloc((size_t)nf, sizeof *red);
-  tpjb_stability *red_modes = calloc((size_t)nf, sizeof *red_modes);
-  tpjb_onset onset;
   tpjb_bearing *b = NULL;
   tpjb_io_folder *folder = NULL;
-  tpjb_io_stability doc;
-  memset(&doc, 0, sizeof doc);
-  tpjb_dyncoef_params dp;
-  tpjb_dyncoef_params_default(&dp);
-  dp.pad_inertia = !massless;
-  int st = (c && res && full && modes && sync && iter && red && red_modes)
-               ? tpjb_io_case_read(source, sets, n_sets, c, ctx)
-               : TPJB_ERR_NOMEM;
+  tpjb_analysis_stability *an = NULL;
+  tpjb_analysis_stability_request rq;
+  tpjb_analysis_stability_request_default(&rq);
+  rq.rotor_mass = mass_text ? rotor_mass : 0.0; /* 0: the library's 2 |W| / g */
+  if (freq_given) {
+    rq.freq = freq;
+    rq.ratio = ratio;
+    rq.n_freq = nf;
+  }
+  rq.onset = onset_flag;
+  if (nr == 2) {
+    rq.speed_min = range[0];
+    rq.speed_max = range[1];
+  }
+  rq.massless_pads = massless;
+  int st = c ? tpjb_io_case_read(source, sets, n_sets, c, ctx) : TPJB_ERR_NOMEM;
   if (st < 0) {
     fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);
@@ -115,95 +119,35 @@ int cmd_stability(int argc, char **argv) {
   }
   cli_print_read_warnings(c);
   st = tpjb_bearing_create(c, ctx, &b);
-  if (st == 0) st = tpjb_bearing_solve_static(b, ctx, res);
+  if (st == 0) st = tpjb_analysis_stability_create(c, b, &rq, &an, ctx);
+  if (st == 0) st = tpjb_analysis_stability_point(an, ctx);
   if (st < 0) {
     fprintf(stderr, "tpjb stability: %s: %s\n", tpjb_strerror(st), tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);
     goto done;
   }
-  double W = hypot(c->operating.load[0], c->operating.load[1]);
-  if (c->operating.given_position) W = hypot(res->load[0], res->load[1]);
-  doc.c = c;
-  doc.res = res;
-  doc.rotor_mass = mass_text ? rotor_mass : 2.0 * W / 9.80665;
-  doc.mass_per_bearing = 0.5 * doc.rotor_mass;
-  doc.mass_from = mass_text ? "input" : "load (m = 2 |W| / g)";
-  st = tpjb_dyncoef_compute(b, &dp, full, ctx);
-  if (st == 0) st = tpjb_stability_full(full, doc.mass_per_bearing, modes, ctx);
-  if (st < 0) {
-    fprintf(stderr, "tpjb stability: %s: %s\n", tpjb_strerror(st), tpjb_ctx_message(ctx));
-    rc = cli_exit_code(st);
-    goto done;
-  }
-  doc.full = full;
-  doc.modes = modes;
-  {
-    tpjb_dyncoef_reduced z;
-    st = tpjb_dyncoef_reduce(full, full->speed, &z, ctx);
-    if (st == 0) st = tpjb_stability_reduced(&z, doc.mass_per_bearing, full->speed,
-                                             full->direction, sync, ctx);
-    if (st < 0) {
-      fprintf(stderr, "tpjb stability: %s: %s\n", tpjb_strerror(st), tpjb_ctx_message(ctx));
-      rc = cli_exit_code(st);
-      goto done;
-    }
-    doc.whirl_ratio_coeffs = tpjb_dyncoef_whirl_ratio(&z, full->speed, NULL, NULL);
-    if (full->n > 2) doc.sync = sync;
-  }
-  if (full->n > 2) {
-    double start = modes->rotor_mode >= 0 ? modes->modes[modes->rotor_mode].im
-                                          : full->speed;
-    int si = tpjb_stability_reduced_iterated(full, doc.mass_per_bearing, start,
-                                             iter, &doc.Omega_iterated, ctx);
-    if (si == 0) doc.iterated = iter;
-    else fprintf(stderr, "tpjb stability: note: %s\n", tpjb_ctx_message(ctx));
-    tpjb_ctx_clear(ctx);
-  }
-  /* fixed geometry: the coefficients do not depend on the whirl frequency */
-  if (full->n == 2) nf = 0;
-  for (int k = 0; k < nf; k++) {
-    double Wk = ratio[k] ? freq[k] * full->speed : freq[k];
-    st = tpjb_dyncoef_reduce(full, Wk, &red[k], ctx);
-    if (st == 0) st = tpjb_stability_reduced(&red[k], doc.mass_per_bearing, full->speed,
-                                             full->direction, &red_modes[k], ctx);
-    if (st < 0) {
-      fprintf(stderr, "tpjb stability: %s: %s\n", tpjb_strerror(st), tpjb_ctx_message(ctx));
-      rc = cli_exit_code(st);
-      goto done;
-    }
-  }
-  doc.red = red;
-  doc.red_modes = red_modes;
-  doc.n_red = nf;
+  if (tpjb_analysis_stability_note(an))
+    fprintf(stderr, "tpjb stability: note: %s\n", tpjb_analysis_stability_note(an));
+  const tpjb_io_stability *doc = tpjb_analysis_stability_doc(an);
   if (outdir) { /* pad fields of the operating point, before the onset search */
     int fr = cli_folder_begin("stability", outdir, 1, &folder, ctx);
-    int so = fr == EXIT_OK ? tpjb_io_write_results(outdir, c, b, res, ctx) : TPJB_ERR_IO;
+    int so = fr == EXIT_OK ? tpjb_io_write_results(outdir, c, b, doc->res, ctx) : TPJB_ERR_IO;
     if (so < 0) {
       if (fr == EXIT_OK) fprintf(stderr, "tpjb stability: %s\n", tpjb_ctx_message(ctx));
       rc = fr != EXIT_OK ? fr : cli_exit_code(so);
       outdir = NULL;
     }
   }
-  if (onset_flag < 0) onset_flag = c->bearing.type == TPJB_BEARING_FIXED;
-  if (onset_flag) {
-    tpjb_onset_params op;
-    tpjb_onset_params_default(&op);
-    op.mass = doc.mass_per_bearing;
-    if (nr == 2) {
-      op.speed_min = range[0];
-      op.speed_max = range[1];
-    }
-    int so = tpjb_stability_onset(b, &dp, &op, &onset, ctx);
+  {
+    int so = tpjb_analysis_stability_onset(an, ctx);
     if (so < 0) {
       fprintf(stderr, "tpjb stability: onset search: %s: %s\n", tpjb_strerror(so),
               tpjb_ctx_message(ctx));
       rc = cli_exit_code(so);
-    } else {
-      doc.onset = &onset;
     }
   }
   if (outdir) {
-    int so = tpjb_io_write_stability(outdir, &doc, ctx);
+    int so = tpjb_io_write_stability(outdir, doc, ctx);
     if (so < 0) {
       fprintf(stderr, "tpjb stability: %s\n", tpjb_ctx_message(ctx));
       if (rc != EXIT_INTERNAL) rc = cli_exit_code(so);
@@ -212,22 +156,16 @@ int cmd_stability(int argc, char **argv) {
   }
   tpjb_io_folder_release(&folder);
   if (json) {
-    if (cli_print_json("stability", tpjb_io_stability_json(&doc, ctx), ctx) != EXIT_OK)
+    if (cli_print_json("stability", tpjb_io_stability_json(doc, ctx), ctx) != EXIT_OK)
       rc = EXIT_INTERNAL;
   } else {
-    tpjb_io_stability_print(stdout, &doc);
+    tpjb_io_stability_print(stdout, doc);
     if (outdir) printf("  results written to %s/\n", outdir);
   }
 done:
   tpjb_io_folder_release(&folder);
+  tpjb_analysis_stability_destroy(&an);
   tpjb_bearing_destroy(&b);
-  free(red_modes);
-  free(red);
-  free(iter);
-  free(sync);
-  free(modes);
-  free(full);
-  free(res);
   free(c);
   free(sets);
   tpjb_ctx_destroy(&ctx);

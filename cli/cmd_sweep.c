@@ -1,26 +1,19 @@
 /* tpjb sweep CASE [--sweep KEY=LIST ...] [--set KEY=VALUE ...] [-o DIR]
  *            [--threads N] [--no-plots] [--max-points N] [--progress MODE]
  *
- * Many operating points: the plan and the records are io's (sweep.c);
- * here the points are shared among OpenMP threads (each with its own
- * context, unit system and bearing: the library has no globals) and MPI
- * ranks (chains dealt round-robin; every rank writes its records into the
- * shared folder, rank 0 writes the table). */
+ * Many operating points: the plan, the records, the runner (chains, warm
+ * starts, resume, OpenMP threads) and the table are the sweep module's
+ * (tpjb/sweep.h), the MPI ranks tpjb/sweep_mpi.h's; here the arguments
+ * are parsed, the folder held, and what happens printed. */
 #define _POSIX_C_SOURCE 200809L
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "cli.h"
-
-#ifdef TPJB_HAVE_OPENMP
-#include <omp.h>
-#endif
-#ifdef TPJB_HAVE_MPI
-#include <mpi.h>
-#endif
+#include "tpjb/sweep.h"
+#include "tpjb/sweep_mpi.h"
 
 static volatile sig_atomic_t stop_requested = 0;
 static void on_signal(int sig) {
@@ -52,105 +45,9 @@ static void sweep_usage(FILE *out) {
           "One writer per folder: another sweep or run into DIR waits for it.\n");
 }
 
-static double wall(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-typedef struct {
-  const tpjb_io_sweep *s;
-  const char *dir;
-  int max_points;
-  int computed;    /* new points this run (shared) */
-  int done_total;  /* recorded points, for the progress (shared) */
-  int io_error;    /* a record could not be written */
-  char io_msg[512];
-  cli_progress *prog;
-} run_state;
-
-/* One chain: points first .. first + n - 1, warm-started along it. */
-static void run_chain(run_state *rs, int chain, tpjb_ctx *ctx, tpjb_units *u,
-                      tpjb_bearing_result *res, tpjb_case *c, int master) {
-  const tpjb_io_sweep *s = rs->s;
-  int first, n;
-  tpjb_io_sweep_chain(s, chain, &first, &n);
-  int warm = tpjb_io_sweep_warm(s);
-  int last_needed = -1;
-  for (int j = 0; j < n; j++)
-    if (!tpjb_io_sweep_point_done(s, rs->dir, first + j)) last_needed = j;
-  if (last_needed < 0) return;
-  tpjb_bearing *b = NULL;
-  int prev_ok = 0;
-  for (int j = 0; j <= last_needed; j++) {
-    int k = first + j;
-    int done = tpjb_io_sweep_point_done(s, rs->dir, k);
-    /* a done point is skipped; along a warm chain it is solved again (not
-     * recorded) when a later point needs its state, so that a resumed
-     * sweep gives the results of an uninterrupted one */
-    if (done && !warm) continue;
-    if (!done) {
-      int stop = 0;
-#pragma omp critical(tpjb_sweep_count)
-      {
-        if (stop_requested || rs->io_error ||
-            (rs->max_points > 0 && rs->computed >= rs->max_points))
-          stop = 1;
-        else
-          rs->computed++;
-      }
-      if (stop) break;
-    }
-    int st;
-    tpjb_ctx_clear(ctx);
-    /* the case reader's unit parser (UDUNITS-2) is not thread-safe */
-#pragma omp critical(tpjb_sweep_parse)
-    st = tpjb_io_sweep_point_case(s, k, u, c, ctx);
-    int have_res = 0;
-    if (st == 0) {
-      if (b && warm && prev_ok) {
-        st = tpjb_bearing_set_operating(b, &c->operating, ctx);
-        if (st < 0) tpjb_bearing_destroy(&b);
-      } else {
-        tpjb_bearing_destroy(&b);
-      }
-      if (!b) st = tpjb_bearing_create(c, ctx, &b);
-      if (st >= 0) {
-        st = tpjb_bearing_solve_static(b, ctx, res);
-        have_res = st >= 0 || st == TPJB_ERR_NOT_CONVERGED;
-      }
-    }
-    prev_ok = st >= 0;
-    if (!prev_ok) tpjb_bearing_destroy(&b); /* the next point starts cold */
-    if (done) continue;
-    char msg[1024];
-    snprintf(msg, sizeof msg, "%s", st ? tpjb_ctx_message(ctx) : "");
-    int code = cli_exit_code(st);
-    tpjb_ctx_clear(ctx);
-    int ws = tpjb_io_sweep_record(s, rs->dir, k, c, st, code, msg,
-                                  have_res ? res : NULL, ctx);
-#pragma omp critical(tpjb_sweep_count)
-    {
-      if (ws) {
-        rs->io_error = 1;
-        snprintf(rs->io_msg, sizeof rs->io_msg, "%s", tpjb_ctx_message(ctx));
-      } else {
-        rs->done_total++;
-      }
-    }
-#ifdef TPJB_HAVE_OPENMP
-    if (master && omp_get_thread_num() == 0)
-#else
-    if (master)
-#endif
-    {
-      int d;
-#pragma omp atomic read
-      d = rs->done_total;
-      cli_progress_update(rs->prog, d);
-    }
-  }
-  tpjb_bearing_destroy(&b);
+/* The runner's progress callback: the bar or lines of cli_progress. */
+static void on_progress(void *user, int recorded) {
+  cli_progress_update((cli_progress *)user, recorded);
 }
 
 int cmd_sweep(int argc, char **argv) {
@@ -231,27 +128,18 @@ int cmd_sweep(int argc, char **argv) {
     goto out;
   }
 
-  int rank = 0, nranks = 1, mpi = 0;
-#ifdef TPJB_HAVE_MPI
-  /* MPI only when started by mpirun (a plain run needs no MPI runtime) */
-  if (getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK")) {
-    int prov;
-    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &prov);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-    mpi = 1;
-  }
-#endif
-  int master = rank == 0;
+  tpjb_sweep_mpi mpi;
+  tpjb_sweep_mpi_init(&argc, &argv, &mpi);
+  const int rank = mpi.rank, nranks = mpi.nranks, master = rank == 0;
   tpjb_ctx *ctx = NULL;
-  tpjb_io_sweep *sw = NULL;
+  tpjb_sweep *sw = NULL;
   tpjb_io_folder *folder = NULL;
   char defdir[512];
   if (tpjb_ctx_create(NULL, &ctx)) {
     rc = EXIT_INTERNAL;
     goto fin;
   }
-  int st = tpjb_io_sweep_create(source, sets, n_sets, specs, n_specs, ctx, &sw);
+  int st = tpjb_sweep_create(source, sets, n_sets, specs, n_specs, ctx, &sw);
   if (st) {
     if (master) fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);
@@ -268,67 +156,55 @@ int cmd_sweep(int argc, char **argv) {
    * or checks the plan; the others wait for its verdict */
   if (master) {
     rc = cli_folder_begin("sweep", outdir, 0, &folder, ctx);
-    st = rc == EXIT_OK ? tpjb_io_sweep_prepare(sw, folder, outdir, ctx) : TPJB_ERR_IO;
+    st = rc == EXIT_OK ? tpjb_sweep_prepare(sw, folder, outdir, ctx) : TPJB_ERR_IO;
     if (rc == EXIT_OK && st) {
       fprintf(stderr, "tpjb sweep: %s\n", tpjb_ctx_message(ctx));
       rc = cli_exit_code(st);
     }
   }
-#ifdef TPJB_HAVE_MPI
-  if (mpi) {
-    MPI_Bcast(&st, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  {
+    int verdict[2] = {st, rc};
+    tpjb_sweep_mpi_bcast(&mpi, verdict, 2);
+    st = verdict[0];
+    rc = verdict[1];
   }
-#endif
   if (st) goto fin;
   if (master) {
-    int other = 0, dropped = tpjb_io_sweep_dropped(sw, &other);
+    int other = 0, dropped = tpjb_sweep_dropped(sw, &other);
     if (other)
       fprintf(stderr,
               "tpjb sweep: %s/ held another sweep (other case text, --set values or "
               "keys): its %d point record%s not used; the folder now holds this "
               "sweep (plan %s)\n",
-              outdir, dropped, dropped == 1 ? " is" : "s are", tpjb_io_sweep_plan_hash(sw));
+              outdir, dropped, dropped == 1 ? " is" : "s are", tpjb_sweep_plan_hash(sw));
     else if (dropped)
       fprintf(stderr,
               "tpjb sweep: %s/points: %d record%s not of this plan (%s) or damaged: "
               "not used, computed again\n",
-              outdir, dropped, dropped == 1 ? "" : "s", tpjb_io_sweep_plan_hash(sw));
+              outdir, dropped, dropped == 1 ? "" : "s", tpjb_sweep_plan_hash(sw));
   }
-  int np = tpjb_io_sweep_n_points(sw), nch = tpjb_io_sweep_n_chains(sw);
-  int already = 0;
-  for (int k = 0; k < np; k++) already += tpjb_io_sweep_point_done(sw, outdir, k);
-#ifdef TPJB_HAVE_OPENMP
+  int np = tpjb_sweep_n_points(sw), nch = tpjb_sweep_n_chains(sw);
+  int already = tpjb_sweep_n_done(sw, outdir);
+  tpjb_sweep_threads_info ti;
+  threads = tpjb_sweep_threads(sw, threads, rank, nranks, &ti);
   {
-    /* at most one thread per chain of this rank (the unit of work) and
-     * CLI_MAX_THREADS_PER_CORE per core: more only cost memory and stacks
-     * (--threads 100000 used to exhaust them) */
-    int asked = threads > 0 ? threads : omp_get_max_threads();
-    int cores = omp_get_num_procs();
-    int cap = CLI_MAX_THREADS_PER_CORE * (cores > 0 ? cores : 1);
-    int mine = nch > rank ? (nch - rank + nranks - 1) / nranks : 1;
-    threads = asked;
-    if (threads > cap) threads = cap;
-    if (threads > mine) threads = mine > 0 ? mine : 1;
-    if (threads < asked && master && (asked > cap || threads_given))
+    const int cap = TPJB_SWEEP_THREADS_PER_CORE * ti.cores;
+    if (threads < ti.asked && master && (ti.asked > cap || threads_given))
       fprintf(stderr,
               "tpjb sweep: %d threads asked, %d used (at most %d per core x %d "
               "cores, and one per chain: %d chain%s%s)\n",
-              asked, threads, CLI_MAX_THREADS_PER_CORE, cores, mine,
-              mine == 1 ? "" : "s", nranks > 1 ? " on this rank" : "");
+              ti.asked, threads, TPJB_SWEEP_THREADS_PER_CORE, ti.cores, ti.chains,
+              ti.chains == 1 ? "" : "s", nranks > 1 ? " on this rank" : "");
   }
-#else
-  threads = 1;
-#endif
   /* several points at once: their dense algebra (CHOLMOD's BLAS) on one
    * thread each, not a BLAS thread pool per point (docs/user/sweep.md) */
   if (threads * nranks > 1) cli_blas_single_thread();
   if (master) {
     fprintf(stderr, "tpjb sweep: %d points (", np);
-    for (int i = 0; i < tpjb_io_sweep_n_keys(sw); i++)
-      fprintf(stderr, "%s%s", i ? " x " : "", tpjb_io_sweep_key(sw, i));
+    for (int i = 0; i < tpjb_sweep_n_keys(sw); i++)
+      fprintf(stderr, "%s%s", i ? " x " : "", tpjb_sweep_key(sw, i));
     fprintf(stderr, "), %d chains%s, %d done before; %d rank%s x %d thread%s -> %s/\n",
-            nch, tpjb_io_sweep_warm(sw) ? " warm-started" : "", already, nranks,
+            nch, tpjb_sweep_warm(sw) ? " warm-started" : "", already, nranks,
             nranks > 1 ? "s" : "", threads, threads > 1 ? "s" : "", outdir);
   }
   struct sigaction sa;
@@ -340,81 +216,43 @@ int cmd_sweep(int argc, char **argv) {
   /* rank 0 shows the progress of its own share, counted as the whole */
   cli_progress_start(&prog, "sweep", np, already, master ? pmode : CLI_PROGRESS_OFF,
                      stderr);
-  run_state rs = {sw, outdir, max_points, 0, already, 0, "", &prog};
-  double t0 = wall();
-  int my_chains = nch > rank ? (nch - rank + nranks - 1) / nranks : 0;
-#pragma omp parallel num_threads(threads)
-  {
-    tpjb_ctx *tctx = NULL;
-    tpjb_units *u = NULL;
-    tpjb_bearing_result *res = calloc(1, sizeof *res);
-    tpjb_case *c = malloc(sizeof *c);
-    int ok = res && c && tpjb_ctx_create(NULL, &tctx) == 0;
-#pragma omp critical(tpjb_sweep_parse)
-    if (ok && tpjb_units_create(tctx, &u)) u = NULL; /* made on demand */
-    if (!ok) {
-#pragma omp critical(tpjb_sweep_count)
-      {
-        rs.io_error = 1;
-        snprintf(rs.io_msg, sizeof rs.io_msg, "out of memory");
-      }
-    }
-#pragma omp for schedule(dynamic, 1)
-    for (int q = 0; q < my_chains; q++)
-      if (ok) run_chain(&rs, rank + q * nranks, tctx, u, res, c, master);
-#pragma omp critical(tpjb_sweep_parse)
-    tpjb_units_destroy(&u);
-    tpjb_ctx_destroy(&tctx);
-    free(res);
-    free(c);
-  }
-  double t_run = wall() - t0;
-#ifdef TPJB_HAVE_MPI
-  if (mpi) {
-    int e = rs.io_error, any = 0;
-    MPI_Allreduce(&e, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    int mine = rs.computed;
-    MPI_Allreduce(&mine, &rs.computed, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-    if (any && !rs.io_error) {
-      rs.io_error = 1;
-      snprintf(rs.io_msg, sizeof rs.io_msg, "another rank could not write its records");
-    }
-    MPI_Barrier(MPI_COMM_WORLD);
-  }
-#endif
+  tpjb_sweep_run_params rp;
+  tpjb_sweep_run_params_default(&rp);
+  rp.rank = rank;
+  rp.nranks = nranks;
+  rp.threads = threads;
+  rp.max_points = max_points;
+  rp.stop = &stop_requested;
+  rp.progress = on_progress;
+  rp.user = &prog;
+  tpjb_sweep_run_stats rs;
+  int sr = tpjb_sweep_run(sw, outdir, &rp, &rs, ctx);
+  sr = tpjb_sweep_mpi_gather(&mpi, sr, &rs, ctx);
   if (master) {
-    int done = 0;
-    for (int k = 0; k < np; k++) done += tpjb_io_sweep_point_done(sw, outdir, k);
-    cli_progress_update(&prog, done);
+    cli_progress_update(&prog, tpjb_sweep_n_done(sw, outdir));
     cli_progress_end(&prog);
   }
-  if (rs.io_error) {
-    if (master) fprintf(stderr, "tpjb sweep: %s\n", rs.io_msg);
+  if (sr) {
+    if (master) fprintf(stderr, "tpjb sweep: %s\n", tpjb_ctx_message(ctx));
     rc = EXIT_OUTPUT;
   } else if (master) {
     int missing, failed, worst;
-    st = tpjb_io_sweep_finish(sw, outdir, plots ? (TPJB_PLOT_PNG | TPJB_PLOT_SVG) : 0,
-                              &missing, &failed, &worst, ctx);
+    st = tpjb_sweep_finish(sw, outdir, plots ? (TPJB_PLOT_PNG | TPJB_PLOT_SVG) : 0,
+                           &missing, &failed, &worst, ctx);
     if (st) {
       fprintf(stderr, "tpjb sweep: %s\n", tpjb_ctx_message(ctx));
       rc = cli_exit_code(st);
       if (rc == EXIT_OK) rc = EXIT_INTERNAL;
     } else {
-      /* run information (not part of the table: it differs run to run) */
-      char path[1024];
-      snprintf(path, sizeof path, "%s/sweep_run.json", outdir);
-      char text[512];
-      int n = snprintf(text, sizeof text,
-                       "{\n  \"ranks\": %d,\n  \"threads\": %d,\n  \"computed\": %d,\n"
-                       "  \"recorded\": %d,\n  \"failed\": %d,\n  \"wall_s\": %.6g\n}\n",
-                       nranks, threads, rs.computed, np - missing, failed, t_run);
-      if (tpjb_io_write_atomic(path, text, (size_t)n, ctx)) {
+      const tpjb_sweep_run_info ri = {nranks, rs.threads, rs.computed, np - missing,
+                                      failed, rs.wall};
+      if (tpjb_sweep_write_run_info(outdir, &ri, ctx)) {
         fprintf(stderr, "tpjb sweep: %s\n", tpjb_ctx_message(ctx));
         rc = EXIT_OUTPUT;
       } else {
         printf("sweep: %d of %d points recorded (%d computed now, %d failed) in %.3g s;"
                " table %s/sweep.csv, %s/sweep.json\n",
-               np - missing, np, rs.computed, failed, t_run, outdir, outdir);
+               np - missing, np, rs.computed, failed, rs.wall, outdir, outdir);
         if (missing)
           printf("sweep: %d points remain: run the same command again to resume\n",
                  missing);
@@ -423,16 +261,12 @@ int cmd_sweep(int argc, char **argv) {
       }
     }
   }
-#ifdef TPJB_HAVE_MPI
-  if (mpi) MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
-#endif
+  tpjb_sweep_mpi_bcast(&mpi, &rc, 1);
 fin:
   tpjb_io_folder_release(&folder);
-  tpjb_io_sweep_destroy(&sw);
+  tpjb_sweep_destroy(&sw);
   tpjb_ctx_destroy(&ctx);
-#ifdef TPJB_HAVE_MPI
-  if (mpi) MPI_Finalize();
-#endif
+  tpjb_sweep_mpi_finalize(&mpi);
 out:
   free(sets);
   free(specs);

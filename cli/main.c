@@ -37,14 +37,7 @@ static void usage(FILE *out) {
 }
 
 int cli_exit_code(int status) {
-  switch (status) {
-  case TPJB_SUCCESS: return EXIT_OK;
-  case TPJB_ERR_INPUT: return EXIT_USAGE;
-  case TPJB_ERR_NOT_CONVERGED: return EXIT_NOT_CONVERGED;
-  case TPJB_ERR_NO_SOLUTION: return EXIT_NO_SOLUTION;
-  case TPJB_ERR_IO: return EXIT_OUTPUT;
-  default: return status > 0 ? EXIT_OK : EXIT_INTERNAL;
-  }
+  return tpjb_analysis_exit_code(status);
 }
 
 int cli_folder_begin(const char *cmd, const char *dir, int clean,

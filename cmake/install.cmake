@@ -6,7 +6,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(TPJB_MODULES tpjb_io tpjb_rotor tpjb_dyncoef tpjb_bearing tpjb_pad
+set(TPJB_MODULES tpjb_sweep tpjb_analysis tpjb_io tpjb_rotor tpjb_dyncoef tpjb_bearing tpjb_pad
     tpjb_pivot tpjb_solid tpjb_energy tpjb_reynolds tpjb_film tpjb_lubricant
     tpjb_core)
 file(WRITE ${PROJECT_BINARY_DIR}/tpjb_shared.c
@@ -33,7 +33,8 @@ install(TARGETS tpjb_shared EXPORT tpjbTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/tpjb
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
+        PATTERN "sweep_mpi.h" EXCLUDE) # the program's (not in libtpjb.so)
 install(FILES ${PROJECT_BINARY_DIR}/include/tpjb/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tpjb)
 install(TARGETS tpjb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,6 @@
 /* _tpjb: the CPython extension under the tpjb package (python/tpjb/).
  * Thin: each call hands a case to the library's one-call documents
- * (tpjb_io_run_document, _coeffs_document, _rotor_document) and returns
+ * (tpjb_analysis_run_document, _coeffs_document, _rotor_document) and returns
  * (status, JSON text or None, message); the package parses the JSON and
  * raises. The GIL is released while the library computes. */
 #define PY_SSIZE_T_CLEAN
@@ -10,11 +10,12 @@
 #include <string.h>
 
 #include "tpjb/io.h"
+#include "tpjb/analysis.h"
 #include "tpjb/tpjb.h"
 
 /* The case arguments (source, text, sets) of every call. */
 typedef struct {
-  tpjb_io_case_in in;
+  tpjb_analysis_in in;
   PyObject *sets_fast;
   const char **sets;
 } case_args;
@@ -55,7 +56,7 @@ static PyObject *answer(int st, char *json, tpjb_ctx *ctx) {
 
 /* One document of the library, computed with the GIL released: the call
  * shared by run, rotor and coefficients (arg: the call's own request). */
-typedef int (*document_fn)(const tpjb_io_case_in *in, const void *arg, char **json,
+typedef int (*document_fn)(const tpjb_analysis_in *in, const void *arg, char **json,
                            tpjb_ctx *ctx);
 
 static PyObject *document(const case_args *a, document_fn fn, const void *arg) {
@@ -69,19 +70,19 @@ static PyObject *document(const case_args *a, document_fn fn, const void *arg) {
   return answer(st, json, ctx);
 }
 
-static int run_fn(const tpjb_io_case_in *in, const void *dir, char **json, tpjb_ctx *ctx) {
-  return tpjb_io_run_results(in, (const char *)dir, json, ctx);
+static int run_fn(const tpjb_analysis_in *in, const void *dir, char **json, tpjb_ctx *ctx) {
+  return tpjb_analysis_run_document(in, (const char *)dir, json, ctx);
 }
 
-static int rotor_fn(const tpjb_io_case_in *in, const void *unused, char **json,
+static int rotor_fn(const tpjb_analysis_in *in, const void *unused, char **json,
                     tpjb_ctx *ctx) {
   (void)unused;
-  return tpjb_io_rotor_document(in, json, ctx);
+  return tpjb_analysis_rotor_document(in, json, ctx);
 }
 
-static int coeffs_fn(const tpjb_io_case_in *in, const void *rq, char **json,
+static int coeffs_fn(const tpjb_analysis_in *in, const void *rq, char **json,
                      tpjb_ctx *ctx) {
-  return tpjb_io_coeffs_document(in, (const tpjb_io_coeffs_request *)rq, json, ctx);
+  return tpjb_analysis_coeffs_document(in, (const tpjb_analysis_coeffs_request *)rq, json, ctx);
 }
 
 static PyObject *py_run(PyObject *self, PyObject *args) {
@@ -149,7 +150,7 @@ static PyObject *py_coeffs(PyObject *self, PyObject *args) {
   }
   for (Py_ssize_t i = 0; i < nf; i++) ri[i] = r[i] != 0.0;
   if (case_args_read(&a, source, text, sets) < 0) goto done;
-  tpjb_io_coeffs_request rq = {f, ri, (int)nf, s, (int)ns, massless};
+  tpjb_analysis_coeffs_request rq = {f, ri, (int)nf, s, (int)ns, massless};
   out = document(&a, coeffs_fn, &rq);
 done:
   case_args_free(&a);

@@ -245,67 +245,6 @@ int tpjb_io_write_hdf5(const char *dir, const tpjb_case *c,
                        const tpjb_bearing *b, const tpjb_bearing_result *r,
                        tpjb_ctx *ctx);
 
-/* ---- Sweeps (sweep.c) ---------------------------------------------------
- * A plan of points: the product of every key's values (the last key
- * fastest), from the case's `sweep:` section and --sweep KEY=LIST specs
- * (LIST: "a,b,c" or "from:to:count"). Points are grouped in chains: runs
- * along the last key of at most TPJB_SWEEP_CHAIN points, the unit of warm
- * starting; chains do not depend on threads or ranks, so neither do the
- * results. */
-#define TPJB_SWEEP_CHAIN 10
-typedef struct tpjb_io_sweep tpjb_io_sweep;
-int tpjb_io_sweep_create(const char *source, const char *const *sets,
-                         int n_sets, const char *const *specs, int n_specs,
-                         tpjb_ctx *ctx, tpjb_io_sweep **out);
-void tpjb_io_sweep_destroy(tpjb_io_sweep **s);
-int tpjb_io_sweep_n_points(const tpjb_io_sweep *s);
-int tpjb_io_sweep_n_keys(const tpjb_io_sweep *s);
-const char *tpjb_io_sweep_key(const tpjb_io_sweep *s, int key);
-int tpjb_io_sweep_n_chains(const tpjb_io_sweep *s);
-void tpjb_io_sweep_chain(const tpjb_io_sweep *s, int chain, int *first,
-                         int *n);
-/* 1 when points along a chain differ in an operating value only (the
- * bearing is kept and warm-started with tpjb_bearing_set_operating). */
-int tpjb_io_sweep_warm(const tpjb_io_sweep *s);
-/* The base case's output options. */
-const tpjb_io_output *tpjb_io_sweep_output(const tpjb_io_sweep *s);
-/* The checked case of point k; u: a unit system of the calling thread
- * (NULL: one is made). "KEY=VALUE, ..." of the point into label. */
-int tpjb_io_sweep_point_case(const tpjb_io_sweep *s, int k, tpjb_units *u,
-                             tpjb_case *out, tpjb_ctx *ctx);
-void tpjb_io_sweep_point_label(const tpjb_io_sweep *s, int k, char *label,
-                               size_t n);
-/* DIR/sweep_plan.json: written, or compared with the one there. The
- * same plan (a resume): its point records are kept, tpjb's other files
- * removed, records not stamped with this plan's hash removed; another plan:
- * every file of tpjb's removed, the new plan written
- * (tpjb_io_sweep_dropped says what was not used). Call from one process,
- * holding the folder (f, from tpjb_io_folder_hold: a folder tpjb had not
- * written before is not cleared). */
-int tpjb_io_sweep_prepare(const tpjb_io_sweep *s, const tpjb_io_folder *f,
-                          const char *dir, tpjb_ctx *ctx);
-/* After prepare: the point records found in DIR and not used (of another
- * plan, or damaged), and whether DIR held another plan (*other = 1). */
-int tpjb_io_sweep_dropped(const tpjb_io_sweep *s, int *other);
-/* The plan's hash (16 hex digits), stamped on every point record. */
-const char *tpjb_io_sweep_plan_hash(const tpjb_io_sweep *s);
-/* 1 when DIR/points/ holds the record of point k of this plan. */
-int tpjb_io_sweep_point_done(const tpjb_io_sweep *s, const char *dir, int k);
-/* Record point k (whole or not at all): its case, the solve's status, the
- * exit code a `tpjb run` of it would give, the message of a failure and
- * the result (NULL when there is none). */
-int tpjb_io_sweep_record(const tpjb_io_sweep *s, const char *dir, int k,
-                         const tpjb_case *c, int status, int exit_code,
-                         const char *message, const tpjb_bearing_result *r,
-                         tpjb_ctx *ctx);
-/* The table of every recorded point: DIR/sweep.csv, DIR/sweep.json,
- * DIR/sweep.h5 (the base case's output.format: hdf5) and
- * (plot_formats != 0) the sweep plots; *n_missing points without a
- * record, *n_failed failed points, *worst the largest exit code. */
-int tpjb_io_sweep_finish(const tpjb_io_sweep *s, const char *dir,
-                         unsigned plot_formats, int *n_missing, int *n_failed,
-                         int *worst, tpjb_ctx *ctx);
-
 /* ---- Rotor cases (rotor_schema.inc, rotor_output.c; issue 7) ----------
  * A case with a `rotor:` section (and optionally `analysis:`); its
  * bearings are tpjb bearing cases (rotor.bearings[i].case), constant
@@ -400,71 +339,11 @@ int tpjb_io_is_rotor_folder(const char *dir);
 int tpjb_io_write_rotor_plots(const char *dir, unsigned formats,
                               tpjb_ctx *ctx);
 
-/* ---- Documents for bindings (documents.c, rotor_analyse.c; issue 17) ----
- * The documents that `tpjb run`, `tpjb coeffs` and `tpjb rotor` print with
- * --json, computed from a case in one call, as malloc'd JSON text (caller
- * frees). The return value is the status as the command has it: negative
- * with *json NULL on failure (the located message in ctx); for run and
- * coeffs, TPJB_ERR_NOT_CONVERGED (and, for a speed table row,
- * TPJB_ERR_NO_SOLUTION) with the document written as the command writes
- * it; a positive warning with the document. */
-typedef struct {
-  const char *source;     /* file path or built-in name (NULL: the default
-                             case); with text: the name in messages */
-  const char *text;       /* YAML (or JSON) text of the case, or NULL */
-  const char *const *sets; /* "key.path=value" overrides */
-  int n_sets;
-} tpjb_io_case_in;
-int tpjb_io_run_document(const tpjb_io_case_in *in, char **json, tpjb_ctx *ctx);
-/* The same, also writing the results folder dir (tpjb_io_write_results:
- * summary.json, padN.csv) when dir is not NULL. */
-int tpjb_io_run_results(const tpjb_io_case_in *in, const char *dir, char **json,
-                        tpjb_ctx *ctx);
-
-/* What `tpjb coeffs` computes: reduced coefficients at n_freq whirl
- * frequencies (rad/s, or with ratio[k] a ratio of the running speed) at the
- * case's operating point and at n_speeds speeds (rad/s, warm-started in
- * that order). */
-typedef struct {
-  const double *freq;
-  const int *ratio;       /* NULL: none is a ratio */
-  int n_freq;             /* >= 1 */
-  const double *speeds;
-  int n_speeds;
-  int massless_pads;      /* leave the pad inertia out of the reduction */
-} tpjb_io_coeffs_request;
-int tpjb_io_coeffs_document(const tpjb_io_case_in *in,
-                            const tpjb_io_coeffs_request *rq, char **json,
-                            tpjb_ctx *ctx);
-int tpjb_io_rotor_document(const tpjb_io_case_in *in, char **json, tpjb_ctx *ctx);
-
-/* The steps of the coefficients document, for callers that write files
- * between them (tpjb coeffs): create on a created bearing b of c (both
- * borrowed), _point solves the operating point and its coefficients
- * (TPJB_ERR_NOT_CONVERGED: the document then has no coefficients),
- * _speed row i of the speed table in order (after a _point that gave
- * coefficients), _doc the document so far. */
-typedef struct tpjb_io_coeffs_calc tpjb_io_coeffs_calc;
-int tpjb_io_coeffs_calc_create(const tpjb_case *c, tpjb_bearing *b,
-                               const tpjb_io_coeffs_request *rq,
-                               tpjb_io_coeffs_calc **out, tpjb_ctx *ctx);
-int tpjb_io_coeffs_calc_point(tpjb_io_coeffs_calc *k, tpjb_ctx *ctx);
-int tpjb_io_coeffs_calc_speed(tpjb_io_coeffs_calc *k, int i, tpjb_ctx *ctx);
-const tpjb_io_coeffs *tpjb_io_coeffs_calc_doc(const tpjb_io_coeffs_calc *k);
-void tpjb_io_coeffs_calc_destroy(tpjb_io_coeffs_calc **k);
-
 /* A rotor case from text in memory (display_name in messages; bearing case
  * paths relative to its folder, if it names one). */
 int tpjb_io_rotor_parse(const char *text, size_t len, const char *display_name,
                         const char *const *sets, int n_sets,
                         tpjb_io_rotor_case *out, tpjb_ctx *ctx);
-/* The analyses of a rotor case as `tpjb rotor` runs them (its analysis:
- * section): *d borrows from *run and rc (both must outlive it); destroy
- * run after use. On failure *run is NULL and *d empty. */
-typedef struct tpjb_io_rotor_run tpjb_io_rotor_run;
-int tpjb_io_rotor_analyse(const tpjb_io_rotor_case *rc, tpjb_io_rotor_run **run,
-                          tpjb_io_rotor_results *d, tpjb_ctx *ctx);
-void tpjb_io_rotor_run_destroy(tpjb_io_rotor_run **run);
 
 #ifdef __cplusplus
 }

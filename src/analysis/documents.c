@@ -1,13 +1,14 @@
-/* tpjb io: the documents of `tpjb run`, `tpjb coeffs` and `tpjb rotor`
- * (--json) computed from a case in one call, for bindings (the Python
- * module), and the coefficient computation that `tpjb coeffs` sequences
- * (io.h "Documents"). */
+/* tpjb analysis: the sequences of `tpjb run` and `tpjb coeffs`, and the
+ * documents of run, coeffs and rotor (--json) computed from a case in one
+ * call, for the CLI and the bindings (the Python module) alike
+ * (analysis.h). */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "tpjb/io.h"
+#include "tpjb/analysis.h"
 
-struct tpjb_io_coeffs_calc {
+struct tpjb_analysis_coeffs {
   tpjb_bearing *b;
   tpjb_dyncoef_params dp;
   int nf, ns;
@@ -20,9 +21,9 @@ struct tpjb_io_coeffs_calc {
   tpjb_io_coeffs doc;
 };
 
-void tpjb_io_coeffs_calc_destroy(tpjb_io_coeffs_calc **calc) {
+void tpjb_analysis_coeffs_destroy(tpjb_analysis_coeffs **calc) {
   if (!calc || !*calc) return;
-  tpjb_io_coeffs_calc *k = *calc;
+  tpjb_analysis_coeffs *k = *calc;
   free(k->freq);
   free(k->speeds);
   free(k->ratio);
@@ -37,15 +38,15 @@ void tpjb_io_coeffs_calc_destroy(tpjb_io_coeffs_calc **calc) {
   *calc = NULL;
 }
 
-int tpjb_io_coeffs_calc_create(const tpjb_case *c, tpjb_bearing *b,
-                               const tpjb_io_coeffs_request *rq,
-                               tpjb_io_coeffs_calc **out, tpjb_ctx *ctx) {
+int tpjb_analysis_coeffs_create(const tpjb_case *c, tpjb_bearing *b,
+                               const tpjb_analysis_coeffs_request *rq,
+                               tpjb_analysis_coeffs **out, tpjb_ctx *ctx) {
   *out = NULL;
   const int nf = rq->n_freq, ns = rq->n_speeds;
   if (nf < 1 || ns < 0)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "coefficients: at least one whirl frequency is needed");
-  tpjb_io_coeffs_calc *k = calloc(1, sizeof *k);
+  tpjb_analysis_coeffs *k = calloc(1, sizeof *k);
   if (!k) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
   k->b = b;
   k->nf = nf;
@@ -62,7 +63,7 @@ int tpjb_io_coeffs_calc_create(const tpjb_case *c, tpjb_bearing *b,
   k->rows = calloc((size_t)ns + 1, sizeof *k->rows);
   if (!(k->freq && k->ratio && k->speeds && k->res && k->full && k->red &&
         k->sres && k->sfull && k->sred && k->rows)) {
-    tpjb_io_coeffs_calc_destroy(&k);
+    tpjb_analysis_coeffs_destroy(&k);
     return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
   }
   memcpy(k->freq, rq->freq, (size_t)nf * sizeof *k->freq);
@@ -79,7 +80,7 @@ int tpjb_io_coeffs_calc_create(const tpjb_case *c, tpjb_bearing *b,
 }
 
 /* Reduced coefficients of f at the requested frequencies. */
-static int reduce_all(const tpjb_io_coeffs_calc *k, const tpjb_dyncoef_full *f,
+static int reduce_all(const tpjb_analysis_coeffs *k, const tpjb_dyncoef_full *f,
                       tpjb_dyncoef_reduced *red, tpjb_ctx *ctx) {
   for (int i = 0; i < k->nf; i++) {
     double W = k->ratio[i] ? k->freq[i] * f->speed : k->freq[i];
@@ -89,7 +90,7 @@ static int reduce_all(const tpjb_io_coeffs_calc *k, const tpjb_dyncoef_full *f,
   return TPJB_SUCCESS;
 }
 
-int tpjb_io_coeffs_calc_point(tpjb_io_coeffs_calc *k, tpjb_ctx *ctx) {
+int tpjb_analysis_coeffs_point(tpjb_analysis_coeffs *k, tpjb_ctx *ctx) {
   int st = tpjb_bearing_solve_static(k->b, ctx, k->res);
   k->doc.point.status = st;
   if (st >= 0 || st == TPJB_ERR_NOT_CONVERGED) /* design warnings, output.md */
@@ -104,7 +105,7 @@ int tpjb_io_coeffs_calc_point(tpjb_io_coeffs_calc *k, tpjb_ctx *ctx) {
   return st;
 }
 
-int tpjb_io_coeffs_calc_speed(tpjb_io_coeffs_calc *k, int i, tpjb_ctx *ctx) {
+int tpjb_analysis_coeffs_speed(tpjb_analysis_coeffs *k, int i, tpjb_ctx *ctx) {
   if (i < 0 || i >= k->ns || !k->doc.point.full)
     return TPJB_ERROR(ctx, TPJB_ERR_INTERNAL, "speed table row %d out of order", i);
   tpjb_io_coeff_point *p = &k->rows[i];
@@ -122,26 +123,24 @@ int tpjb_io_coeffs_calc_speed(tpjb_io_coeffs_calc *k, int i, tpjb_ctx *ctx) {
   return st;
 }
 
-const tpjb_io_coeffs *tpjb_io_coeffs_calc_doc(const tpjb_io_coeffs_calc *k) {
+const tpjb_io_coeffs *tpjb_analysis_coeffs_doc(const tpjb_analysis_coeffs *k) {
   return &k->doc;
 }
 
 /* ---- one call per document ------------------------------------------ */
 
-/* The design warnings of a solved point into r->warnings (as the CLI
- * computes them, docs/user/output.md "Warnings"); a fatal one makes the
- * status TPJB_ERR_NO_SOLUTION with its text (the document stands, exit 4). */
-static int point_warnings(const tpjb_case *c, tpjb_bearing_result *r, int st,
-                          tpjb_ctx *ctx) {
-  tpjb_bearing_warnings(c, r, &r->warnings, ctx);
-  const int f = tpjb_warnings_fatal(&r->warnings);
-  if (f >= 0 && st >= 0)
-    return TPJB_ERROR(ctx, TPJB_ERR_NO_SOLUTION, "no physical solution: %s: %s",
-                      r->warnings.w[f].code, r->warnings.w[f].message);
-  return st;
+int tpjb_analysis_exit_code(int status) {
+  switch (status) {
+  case TPJB_SUCCESS: return 0;
+  case TPJB_ERR_INPUT: return 2;
+  case TPJB_ERR_NOT_CONVERGED: return 3;
+  case TPJB_ERR_NO_SOLUTION: return 4;
+  case TPJB_ERR_IO: return 5;
+  default: return status > 0 ? 0 : 1;
+  }
 }
 
-static int case_in_read(const tpjb_io_case_in *in, tpjb_case *c, tpjb_ctx *ctx) {
+int tpjb_analysis_read_case(const tpjb_analysis_in *in, tpjb_case *c, tpjb_ctx *ctx) {
   if (in->text)
     return tpjb_io_case_parse(in->text, strlen(in->text),
                               in->source ? in->source : "<case text>", in->sets,
@@ -150,27 +149,46 @@ static int case_in_read(const tpjb_io_case_in *in, tpjb_case *c, tpjb_ctx *ctx) 
                            in->n_sets, c, ctx);
 }
 
-int tpjb_io_run_document(const tpjb_io_case_in *in, char **json, tpjb_ctx *ctx) {
-  return tpjb_io_run_results(in, NULL, json, ctx);
+int tpjb_analysis_run(const tpjb_case *c, tpjb_bearing *b, tpjb_bearing_result *res,
+                      tpjb_ctx *ctx) {
+  int st = tpjb_bearing_solve_static(b, ctx, res);
+  if (st >= 0 || st == TPJB_ERR_NOT_CONVERGED) { /* the result stands */
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(ctx));
+    tpjb_bearing_warnings(c, res, &res->warnings, ctx);
+    if (st != 0) TPJB_ERROR(ctx, st, "%s", msg); /* the solve's message stays */
+  }
+  return st;
 }
 
-int tpjb_io_run_results(const tpjb_io_case_in *in, const char *dir, char **json,
-                        tpjb_ctx *ctx) {
+/* A fatal design warning of a result that stands makes the status
+ * TPJB_ERR_NO_SOLUTION with its text (the document stands, exit 4). */
+static int fatal_warning(const tpjb_bearing_result *r, int st, tpjb_ctx *ctx) {
+  const int f = tpjb_warnings_fatal(&r->warnings);
+  if (f >= 0 && st >= 0)
+    return TPJB_ERROR(ctx, TPJB_ERR_NO_SOLUTION, "no physical solution: %s: %s",
+                      r->warnings.w[f].code, r->warnings.w[f].message);
+  return st;
+}
+
+int tpjb_analysis_run_document(const tpjb_analysis_in *in, const char *dir, char **json,
+                               tpjb_ctx *ctx) {
   *json = NULL;
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing_result *res = calloc(1, sizeof *res);
   tpjb_bearing *b = NULL;
-  int st = c && res ? case_in_read(in, c, ctx) : TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
+  int st = c && res ? tpjb_analysis_read_case(in, c, ctx)
+                    : TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
   if (st >= 0) st = tpjb_bearing_create(c, ctx, &b);
   if (st >= 0) {
-    st = tpjb_bearing_solve_static(b, ctx, res);
+    st = tpjb_analysis_run(c, b, res, ctx);
     if (st >= 0 || st == TPJB_ERR_NOT_CONVERGED) { /* the summary stands */
-      st = point_warnings(c, res, st, ctx);
+      st = fatal_warning(res, st, ctx);
       *json = tpjb_io_summary_json(c, res, ctx);
       if (!*json) st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "summary document: out of memory");
       char msg[1024];
       snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(ctx));
-      int so = *json && dir ? tpjb_io_write_results(dir, c, b, res, ctx) : 0;
+      int so = *json && dir ? tpjb_analysis_write_run(dir, c, b, res, NULL, ctx) : 0;
       if (so < 0) { /* the folder failed: that is the error */
         free(*json);
         *json = NULL;
@@ -186,20 +204,20 @@ int tpjb_io_run_results(const tpjb_io_case_in *in, const char *dir, char **json,
   return st;
 }
 
-int tpjb_io_coeffs_document(const tpjb_io_case_in *in, const tpjb_io_coeffs_request *rq,
+int tpjb_analysis_coeffs_document(const tpjb_analysis_in *in, const tpjb_analysis_coeffs_request *rq,
                             char **json, tpjb_ctx *ctx) {
   *json = NULL;
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing *b = NULL;
-  tpjb_io_coeffs_calc *k = NULL;
+  tpjb_analysis_coeffs *k = NULL;
   char saved[1024] = "";
-  int st = c ? case_in_read(in, c, ctx) : TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
+  int st = c ? tpjb_analysis_read_case(in, c, ctx) : TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
   if (st >= 0) st = tpjb_bearing_create(c, ctx, &b);
-  if (st >= 0) st = tpjb_io_coeffs_calc_create(c, b, rq, &k, ctx);
+  if (st >= 0) st = tpjb_analysis_coeffs_create(c, b, rq, &k, ctx);
   if (st >= 0) {
-    st = tpjb_io_coeffs_calc_point(k, ctx);
+    st = tpjb_analysis_coeffs_point(k, ctx);
     int worst = st;
-    const tpjb_warnings *w = &tpjb_io_coeffs_calc_doc(k)->point.res->warnings;
+    const tpjb_warnings *w = &tpjb_analysis_coeffs_doc(k)->point.res->warnings;
     const int f = st >= 0 || st == TPJB_ERR_NOT_CONVERGED ? tpjb_warnings_fatal(w) : -1;
     if (f >= 0 && worst >= 0) { /* as tpjb coeffs: exit 4, the document stands */
       snprintf(saved, sizeof saved, "no physical solution: %s: %s", w->w[f].code,
@@ -209,7 +227,7 @@ int tpjb_io_coeffs_document(const tpjb_io_case_in *in, const tpjb_io_coeffs_requ
     /* the speed table as tpjb coeffs runs it: a row that does not converge
      * or has no solution is reported and the table goes on */
     for (int i = 0; k && st >= 0 && i < rq->n_speeds && worst != TPJB_ERR_NOMEM; i++) {
-      int sk = tpjb_io_coeffs_calc_speed(k, i, ctx);
+      int sk = tpjb_analysis_coeffs_speed(k, i, ctx);
       if (sk >= 0) continue;
       const int fatal = sk != TPJB_ERR_NOT_CONVERGED && sk != TPJB_ERR_NO_SOLUTION;
       if (fatal || worst >= 0 || (worst == TPJB_ERR_NOT_CONVERGED && sk == TPJB_ERR_NO_SOLUTION)) {
@@ -224,24 +242,24 @@ int tpjb_io_coeffs_document(const tpjb_io_case_in *in, const tpjb_io_coeffs_requ
      * than by not converging, or a row failed for another reason */
     if ((st >= 0 || st == TPJB_ERR_NOT_CONVERGED) &&
         (worst >= 0 || worst == TPJB_ERR_NOT_CONVERGED || worst == TPJB_ERR_NO_SOLUTION)) {
-      *json = tpjb_io_coeffs_json(tpjb_io_coeffs_calc_doc(k), ctx);
+      *json = tpjb_io_coeffs_json(tpjb_analysis_coeffs_doc(k), ctx);
       if (!*json) worst = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "coefficients document: out of memory");
     }
     if (worst < 0 && saved[0] && worst != TPJB_ERR_NOMEM)
       TPJB_ERROR(ctx, worst, "%s", saved);
     st = worst;
   }
-  tpjb_io_coeffs_calc_destroy(&k);
+  tpjb_analysis_coeffs_destroy(&k);
   tpjb_bearing_destroy(&b);
   free(c);
   return st;
 }
 
-int tpjb_io_rotor_document(const tpjb_io_case_in *in, char **json, tpjb_ctx *ctx) {
+int tpjb_analysis_rotor_document(const tpjb_analysis_in *in, char **json, tpjb_ctx *ctx) {
   *json = NULL;
   const double t0 = tpjb_wall_time();
   tpjb_io_rotor_case *rc = malloc(sizeof *rc);
-  tpjb_io_rotor_run *run = NULL;
+  tpjb_analysis_rotor *run = NULL;
   tpjb_io_rotor_results d;
   int st;
   if (!rc)
@@ -252,13 +270,13 @@ int tpjb_io_rotor_document(const tpjb_io_case_in *in, char **json, tpjb_ctx *ctx
                              in->n_sets, rc, ctx);
   else
     st = tpjb_io_rotor_read(in->source, in->sets, in->n_sets, rc, ctx);
-  if (st >= 0) st = tpjb_io_rotor_analyse(rc, &run, &d, ctx);
+  if (st >= 0) st = tpjb_analysis_rotor_run(rc, &run, &d, ctx);
   if (st >= 0) {
     d.timing = tpjb_wall_time() - t0;
     *json = tpjb_io_rotor_json(&d, ctx);
     if (!*json) st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "rotor document: out of memory");
   }
-  tpjb_io_rotor_run_destroy(&run);
+  tpjb_analysis_rotor_destroy(&run);
   free(rc);
   return st;
 }

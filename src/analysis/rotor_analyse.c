@@ -1,14 +1,15 @@
-/* tpjb io: the analyses of a rotor case, in the order `tpjb rotor` runs
+/* tpjb analysis: the analyses of a rotor case, in the order `tpjb rotor` runs
  * them (static solution, undamped critical speed map, Campbell diagram
  * with the damped critical speeds, unbalance response with the API 684
- * peaks), for the CLI and the bindings alike (io.h). */
+ * peaks), for the CLI and the bindings alike (analysis.h), and the rotor on
+ * tabulated bearing coefficients they use for the unbalance sweep. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "tpjb/io.h"
+#include "tpjb/analysis.h"
 
-struct tpjb_io_rotor_run {
+struct tpjb_analysis_rotor {
   const tpjb_io_rotor_case *rc;
   tpjb_rotor *r;
   tpjb_rotor_static_result st;
@@ -25,7 +26,7 @@ struct tpjb_io_rotor_run {
   int *pnode;
   tpjb_rotor *rt; /* the rotor on tabulated bearings (coefficient_speeds) */
 };
-typedef struct tpjb_io_rotor_run work;
+typedef struct tpjb_analysis_rotor work;
 
 static void work_free(work *w) {
   tpjb_rotor_destroy(&w->rt);
@@ -46,13 +47,12 @@ static void work_free(work *w) {
   free(w->pnode);
 }
 
-/* The rotor with its tpjb bearings replaced by tables of their
- * synchronous coefficients at n speeds (analysis.coefficient_speeds). */
-static int tabulated(tpjb_rotor *r, const tpjb_io_rotor_analysis *a,
-                     tpjb_rotor **out, tpjb_ctx *ctx) {
+int tpjb_analysis_rotor_tabulated(tpjb_rotor *r, const tpjb_io_rotor_analysis *a,
+                                  tpjb_rotor **out, tpjb_ctx *ctx) {
+  *out = NULL;
   const tpjb_rotor_params *p0 = tpjb_rotor_get_params(r);
   tpjb_rotor_params *p = malloc(sizeof *p);
-  if (!p) return TPJB_ERR_NOMEM;
+  if (!p) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
   *p = *p0;
   int n = a->coefficient_speeds;
   if (n > TPJB_ROTOR_MAX_TABLE) n = TPJB_ROTOR_MAX_TABLE;
@@ -80,8 +80,8 @@ static int tabulated(tpjb_rotor *r, const tpjb_io_rotor_analysis *a,
   return st;
 }
 
-int tpjb_io_rotor_analyse(const tpjb_io_rotor_case *rc, tpjb_io_rotor_run **run,
-                          tpjb_io_rotor_results *d, tpjb_ctx *ctx) {
+int tpjb_analysis_rotor_run(const tpjb_io_rotor_case *rc, tpjb_analysis_rotor **run,
+                            tpjb_io_rotor_results *d, tpjb_ctx *ctx) {
   *run = NULL;
   memset(d, 0, sizeof *d);
   const double t0 = tpjb_wall_time();
@@ -174,7 +174,7 @@ int tpjb_io_rotor_analyse(const tpjb_io_rotor_case *rc, tpjb_io_rotor_run **run,
     for (int j = 0; j < nr; j++) w->rnode[j] = tpjb_rotor_node_at(w->r, a->response_at[j]);
     tpjb_rotor *ru = w->r;
     if (a->coefficient_speeds > 0) {
-      if ((st = tabulated(w->r, a, &w->rt, ctx)) < 0) {
+      if ((st = tpjb_analysis_rotor_tabulated(w->r, a, &w->rt, ctx)) < 0) {
         free(full);
         free(amp);
         goto fail;
@@ -228,7 +228,7 @@ fail:
   return st;
 }
 
-void tpjb_io_rotor_run_destroy(tpjb_io_rotor_run **run) {
+void tpjb_analysis_rotor_destroy(tpjb_analysis_rotor **run) {
   if (!run || !*run) return;
   work_free(*run);
   free(*run);

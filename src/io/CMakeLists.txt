@@ -2,12 +2,10 @@ tpjb_module(io SOURCES case_read.c units.c builtin.c output.c output_coeffs.c
             DEPS tpjb_bearing tpjb_dyncoef PkgConfig::FYAML PkgConfig::JANSSON tpjb_udunits)
 # issue 7: rotor cases (rotor_schema.inc is included by case_read.c)
 target_sources(tpjb_io PRIVATE rotor_output.c rotor_plot.c)
-# issue 17: one call per document (bindings), the rotor analyses
-target_sources(tpjb_io PRIVATE documents.c rotor_analyse.c)
 target_link_libraries(tpjb_io PUBLIC tpjb_rotor)
-# issue 6: results read back, plots, VTK, report, HDF5, sweeps
+# issue 6: results read back, plots, VTK, report, HDF5 (sweeps: src/sweep)
 target_sources(tpjb_io PRIVATE post_util.c results_read.c case_json.c plot.c
-               vtk.c report.c sweep.c hdf5.c)
+               vtk.c report.c hdf5.c)
 # issue 16: the results folder as a whole (lock, earlier results, commit)
 target_sources(tpjb_io PRIVATE files.c)
 if(PLPLOT_FOUND)

@@ -35,7 +35,7 @@
 #include <unistd.h>
 
 #include "post_impl.h"
-#include "sweep_impl.h"
+#include "sweep_table.h"
 
 #ifndef TPJB_HAVE_HDF5
 

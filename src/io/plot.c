@@ -25,7 +25,7 @@
 
 #include "plot_impl.h"
 #include "post_impl.h"
-#include "sweep_impl.h"
+#include "sweep_table.h"
 
 #ifdef TPJB_HAVE_PLPLOT
 #include <plplot.h>

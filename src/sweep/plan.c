@@ -1,14 +1,8 @@
-/* tpjb io: sweeps (docs/user/sweep.md): the plan of points from the case's
- * `sweep:` section and --sweep KEY=LIST, the points' cases (the case text
- * with the point's values as --set overrides: the same parsing and checks
- * as a file), one record file per point (resumable), and the table.
- *
- *   DIR/sweep_plan.json     the plan; a rerun must find the same plan
- *   DIR/points/pNNNNNN.json one record per point: values, status, exit
- *                           code, error message, results
- *   DIR/sweep.csv, DIR/sweep.json  the table of every recorded point
- *   DIR/sweep.h5            the same table in HDF5 (output.format: hdf5)
- *   DIR/plots/sweep_*.png|svg      the sweep plots
+/* tpjb sweep: the plan (docs/user/sweep.md): the points from the case's
+ * `sweep:` section and --sweep KEY=LIST, and the points' cases (the case
+ * text with the point's values as --set overrides: the same parsing and
+ * checks as a file). The folder's records are records.c's, the table
+ * table.c's, the computation runner.c's.
  *
  * Points: the product of the keys' values, the last key fastest. Chains:
  * runs along the last key of at most TPJB_SWEEP_CHAIN points; a solver
@@ -16,14 +10,10 @@
  * how the chains are shared among threads and ranks. */
 #define _POSIX_C_SOURCE 200809L
 #include <ctype.h>
-#include <dirent.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <libfyaml.h>
 
@@ -31,41 +21,8 @@
 #include "post_impl.h"
 #include "sweep_impl.h"
 
-#define MAX_SWEEP_KEYS 8
 #define MAX_VALUES 100000
 #define MAX_POINTS 1000000
-#define RAD2DEG (180.0 / TPJB_PI)
-#define K2C(T) ((T)-273.15)
-
-typedef struct {
-  char path[200];
-  int n;
-  char **vals;
-} sweep_key;
-
-struct tpjb_io_sweep {
-  char *source;
-  char *text;
-  size_t len;
-  char **sets;
-  int n_sets;
-  tpjb_io_output out;
-  tpjb_case base;
-  int n_keys;
-  sweep_key keys[MAX_SWEEP_KEYS];
-  int n_points;
-  int n_chains;
-  int warm;
-  int max_pads;
-  char plan_hash[20]; /* of the plan (sweep_plan.json without version) */
-  /* what the folder holds, learnt as the sweep goes (the sweep itself is
-   * shared read-only by the threads; each point is one thread's) */
-  struct sweep_state {
-    unsigned char *done; /* n_points: 1 = a record of this plan is there */
-    int dropped;         /* records found by prepare and not used */
-    int other;           /* the folder held another plan */
-  } *state;
-};
 
 /* ---- small helpers -------------------------------------------------------- */
 
@@ -234,14 +191,14 @@ static void node_where(const char *file, struct fy_node *n, char *buf,
     snprintf(buf, size, "%s", file);
 }
 
-static sweep_key *find_key(tpjb_io_sweep *s, const char *path, size_t n) {
+static sweep_key *find_key(tpjb_sweep *s, const char *path, size_t n) {
   for (int i = 0; i < s->n_keys; i++)
     if (strlen(s->keys[i].path) == n && !strncmp(s->keys[i].path, path, n))
       return &s->keys[i];
   return NULL;
 }
 
-static int new_key(tpjb_io_sweep *s, const char *where, const char *path,
+static int new_key(tpjb_sweep *s, const char *where, const char *path,
                    size_t n, sweep_key **out, tpjb_ctx *ctx) {
   sweep_key *k = find_key(s, path, n);
   if (k) {
@@ -281,7 +238,7 @@ static int scalar_text(struct fy_node *n, char *buf, size_t size) {
   return 0;
 }
 
-static int read_section(tpjb_io_sweep *s, tpjb_units **u, tpjb_ctx *ctx) {
+static int read_section(tpjb_sweep *s, tpjb_units **u, tpjb_ctx *ctx) {
   struct fy_parse_cfg pc;
   memset(&pc, 0, sizeof pc);
   pc.flags = FYPCF_QUIET;
@@ -391,7 +348,7 @@ static int read_section(tpjb_io_sweep *s, tpjb_units **u, tpjb_ctx *ctx) {
 
 /* ---- the plan ------------------------------------------------------------ */
 
-static int parse_point(const tpjb_io_sweep *s, const char *const *extra,
+static int parse_point(const tpjb_sweep *s, const char *const *extra,
                        int n_extra, tpjb_units *u, tpjb_case *out,
                        tpjb_io_output *oo, tpjb_ctx *ctx) {
   int n = s->n_sets + n_extra;
@@ -405,13 +362,13 @@ static int parse_point(const tpjb_io_sweep *s, const char *const *extra,
   return st;
 }
 
-static void plan_hash(tpjb_io_sweep *s);
+static void plan_hash(tpjb_sweep *s);
 
-int tpjb_io_sweep_create(const char *source, const char *const *sets,
+int tpjb_sweep_create(const char *source, const char *const *sets,
                          int n_sets, const char *const *specs, int n_specs,
-                         tpjb_ctx *ctx, tpjb_io_sweep **out) {
+                         tpjb_ctx *ctx, tpjb_sweep **out) {
   *out = NULL;
-  tpjb_io_sweep *s = calloc(1, sizeof *s);
+  tpjb_sweep *s = calloc(1, sizeof *s);
   if (!s) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
   tpjb_units *u = NULL;
   int st = tpjb__case_source(source, &s->text, &s->len, ctx);
@@ -498,16 +455,16 @@ int tpjb_io_sweep_create(const char *source, const char *const *sets,
   }
   tpjb_units_destroy(&u);
   if (st) {
-    tpjb_io_sweep_destroy(&s);
+    tpjb_sweep_destroy(&s);
     return st;
   }
   *out = s;
   return TPJB_SUCCESS;
 }
 
-void tpjb_io_sweep_destroy(tpjb_io_sweep **sp) {
+void tpjb_sweep_destroy(tpjb_sweep **sp) {
   if (!sp || !*sp) return;
-  tpjb_io_sweep *s = *sp;
+  tpjb_sweep *s = *sp;
   for (int i = 0; i < s->n_keys; i++) key_clear(&s->keys[i]);
   for (int i = 0; i < s->n_sets; i++) free(s->sets[i]);
   free(s->sets);
@@ -519,18 +476,18 @@ void tpjb_io_sweep_destroy(tpjb_io_sweep **sp) {
   *sp = NULL;
 }
 
-int tpjb_io_sweep_n_points(const tpjb_io_sweep *s) { return s->n_points; }
-int tpjb_io_sweep_n_keys(const tpjb_io_sweep *s) { return s->n_keys; }
-const char *tpjb_io_sweep_key(const tpjb_io_sweep *s, int key) {
+int tpjb_sweep_n_points(const tpjb_sweep *s) { return s->n_points; }
+int tpjb_sweep_n_keys(const tpjb_sweep *s) { return s->n_keys; }
+const char *tpjb_sweep_key(const tpjb_sweep *s, int key) {
   return key >= 0 && key < s->n_keys ? s->keys[key].path : NULL;
 }
-int tpjb_io_sweep_n_chains(const tpjb_io_sweep *s) { return s->n_chains; }
-int tpjb_io_sweep_warm(const tpjb_io_sweep *s) { return s->warm; }
-const tpjb_io_output *tpjb_io_sweep_output(const tpjb_io_sweep *s) {
+int tpjb_sweep_n_chains(const tpjb_sweep *s) { return s->n_chains; }
+int tpjb_sweep_warm(const tpjb_sweep *s) { return s->warm; }
+const tpjb_io_output *tpjb_sweep_output(const tpjb_sweep *s) {
   return &s->out;
 }
 
-void tpjb_io_sweep_chain(const tpjb_io_sweep *s, int chain, int *first,
+void tpjb_sweep_chain(const tpjb_sweep *s, int chain, int *first,
                          int *n) {
   int nl = s->keys[s->n_keys - 1].n;
   int per = (nl + TPJB_SWEEP_CHAIN - 1) / TPJB_SWEEP_CHAIN;
@@ -541,21 +498,20 @@ void tpjb_io_sweep_chain(const tpjb_io_sweep *s, int chain, int *first,
   *n = b - a;
 }
 
-/* Value index of key i at point k. */
-static int value_index(const tpjb_io_sweep *s, int k, int i) {
+int tpjb__sweep_value_index(const tpjb_sweep *s, int k, int i) {
   int idx = k;
   for (int j = s->n_keys - 1; j > i; j--) idx /= s->keys[j].n;
   return idx % s->keys[i].n;
 }
 
-int tpjb_io_sweep_point_case(const tpjb_io_sweep *s, int k, tpjb_units *u,
+int tpjb_sweep_point_case(const tpjb_sweep *s, int k, tpjb_units *u,
                              tpjb_case *out, tpjb_ctx *ctx) {
   if (k < 0 || k >= s->n_points)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "sweep: no point %d", k);
   char *sets[MAX_SWEEP_KEYS];
   int st = TPJB_SUCCESS;
   for (int i = 0; i < s->n_keys; i++) {
-    const char *v = s->keys[i].vals[value_index(s, k, i)];
+    const char *v = s->keys[i].vals[tpjb__sweep_value_index(s, k, i)];
     size_t n = strlen(s->keys[i].path) + strlen(v) + 2;
     sets[i] = malloc(n);
     if (sets[i]) snprintf(sets[i], n, "%s=%s", s->keys[i].path, v);
@@ -566,16 +522,16 @@ int tpjb_io_sweep_point_case(const tpjb_io_sweep *s, int k, tpjb_units *u,
   return st;
 }
 
-void tpjb_io_sweep_point_label(const tpjb_io_sweep *s, int k, char *label,
+void tpjb_sweep_point_label(const tpjb_sweep *s, int k, char *label,
                                size_t n) {
   size_t j = 0;
   label[0] = '\0';
   for (int i = 0; i < s->n_keys && j < n; i++)
     j += (size_t)snprintf(label + j, n - j, "%s%s=%s", i ? ", " : "",
-                          s->keys[i].path, s->keys[i].vals[value_index(s, k, i)]);
+                          s->keys[i].path, s->keys[i].vals[tpjb__sweep_value_index(s, k, i)]);
 }
 
-/* ---- the folder ----------------------------------------------------------- */
+/* ---- the plan's text and hash ------------------------------------------- */
 
 static unsigned long long fnv1a(const char *s, size_t n) {
   unsigned long long h = 1469598103934665603ull;
@@ -586,7 +542,7 @@ static unsigned long long fnv1a(const char *s, size_t n) {
   return h;
 }
 
-static json_t *plan_json(const tpjb_io_sweep *s, int stamped) {
+json_t *tpjb__sweep_plan_json(const tpjb_sweep *s, int stamped) {
   json_t *o = json_object();
   char hash[32];
   snprintf(hash, sizeof hash, "%016llx", fnv1a(s->text, s->len));
@@ -618,8 +574,8 @@ static json_t *plan_json(const tpjb_io_sweep *s, int stamped) {
 
 /* The plan's hash: FNV-1a of its canonical text (keys sorted, compact,
  * without the program version), so that equal plans have equal hashes. */
-static void plan_hash(tpjb_io_sweep *s) {
-  json_t *o = plan_json(s, 0);
+static void plan_hash(tpjb_sweep *s) {
+  json_t *o = tpjb__sweep_plan_json(s, 0);
   char *t = o ? json_dumps(o, JSON_COMPACT | JSON_SORT_KEYS) : NULL;
   snprintf(s->plan_hash, sizeof s->plan_hash, "%016llx",
            t ? fnv1a(t, strlen(t)) : 0ull);
@@ -627,435 +583,4 @@ static void plan_hash(tpjb_io_sweep *s) {
   json_decref(o);
 }
 
-const char *tpjb_io_sweep_plan_hash(const tpjb_io_sweep *s) { return s->plan_hash; }
-
-int tpjb_io_sweep_dropped(const tpjb_io_sweep *s, int *other) {
-  if (other) *other = s->state->other;
-  return s->state->dropped;
-}
-
-/* 1 when the file is the record of point k of this plan. */
-static int record_valid(const tpjb_io_sweep *s, const char *path, int k) {
-  json_error_t e;
-  json_t *rec = json_load_file(path, 0, &e);
-  const char *h = rec ? json_string_value(json_object_get(rec, "plan_hash")) : NULL;
-  int ok = rec && json_is_integer(json_object_get(rec, "index")) &&
-           json_integer_value(json_object_get(rec, "index")) == k && h &&
-           !strcmp(h, s->plan_hash);
-  json_decref(rec);
-  return ok;
-}
-
-static int write_json(const char *path, json_t *o, tpjb_ctx *ctx) {
-  char *t = json_dumps(o, JSON_INDENT(2) | JSON_REAL_PRECISION(17));
-  if (!t) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s: out of memory", path);
-  tpjb__sbuf b = {0};
-  tpjb__sbuf_printf(&b, "%s\n", t);
-  free(t);
-  int st = tpjb__sbuf_write(&b, path, ctx);
-  tpjb__sbuf_free(&b);
-  return st;
-}
-
-/* The point number of a record's file name pNNNNNN.json, or -1. */
-static int record_index(const char *name) {
-  int k = -1, len = 0;
-  if (sscanf(name, "p%6d.json%n", &k, &len) != 1 || len != (int)strlen(name) ||
-      strlen(name) != 12)
-    return -1;
-  return k;
-}
-
-int tpjb_io_sweep_prepare(const tpjb_io_sweep *s, const tpjb_io_folder *f,
-                          const char *dir, tpjb_ctx *ctx) {
-  char path[1200], pts[1200];
-  struct sweep_state *ss = s->state;
-  ss->dropped = ss->other = 0;
-  memset(ss->done, 0, (size_t)s->n_points);
-  int st = tpjb__ensure_dir(dir, ctx);
-  if (st) return st;
-  snprintf(path, sizeof path, "%s/sweep_plan.json", dir);
-  snprintf(pts, sizeof pts, "%s/points", dir);
-  json_t *plan = plan_json(s, 1);
-  int same = 0;
-  if (access(path, F_OK) == 0) {
-    json_error_t e;
-    json_t *old = json_load_file(path, 0, &e);
-    json_t *a = json_deep_copy(plan), *b = old ? json_deep_copy(old) : NULL;
-    if (a) json_object_del(a, "version"), json_object_del(a, "plan_hash");
-    if (b) json_object_del(b, "version"), json_object_del(b, "plan_hash");
-    same = a && b && json_equal(a, b);
-    ss->other = !same;
-    json_decref(a);
-    json_decref(b);
-    json_decref(old);
-  }
-  /* the records there: kept when they are this plan's, otherwise not used */
-  int had = tpjb__folder_had_result(f);
-  DIR *d = had ? opendir(pts) : NULL;
-  struct dirent *de;
-  while (d && !st && (de = readdir(d))) {
-    int k = record_index(de->d_name);
-    char rf[1500];
-    snprintf(rf, sizeof rf, "%s/%s", pts, de->d_name);
-    if (k < 0) {
-      /* the temporary file of a record being written when a run was killed */
-      if (strstr(de->d_name, ".tmp") && tpjb__folder_is_own("points", de->d_name))
-        unlink(rf);
-      continue;
-    }
-    if (same && k < s->n_points && record_valid(s, rf, k)) {
-      ss->done[k] = 1;
-      continue;
-    }
-    ss->dropped++;
-    if (unlink(rf) != 0 && errno != ENOENT)
-      st = TPJB_ERROR(ctx, TPJB_ERR_IO,
-                      "%s: cannot remove this record of another sweep plan: %s",
-                      rf, strerror(errno));
-  }
-  if (d) closedir(d);
-  /* everything else of an earlier result (the table and plots are written
-   * again at the end; a run's or a rotor's files do not belong here) */
-  if (!st && had) st = tpjb__folder_clean(dir, 1, NULL, ctx);
-  if (!st) st = tpjb__ensure_dir(pts, ctx);
-  if (!st) st = write_json(path, plan, ctx);
-  json_decref(plan);
-  return st;
-}
-
-static void record_path(const char *dir, int k, char *path, size_t n) {
-  snprintf(path, n, "%s/points/p%06d.json", dir, k);
-}
-
-int tpjb_io_sweep_point_done(const tpjb_io_sweep *s, const char *dir, int k) {
-  if (k < 0 || k >= s->n_points) return 0;
-  if (s->state->done[k]) return 1;
-  /* a record written since (another MPI rank's) counts once it is checked */
-  char path[1200];
-  record_path(dir, k, path, sizeof path);
-  if (access(path, F_OK) != 0 || !record_valid(s, path, k)) return 0;
-  s->state->done[k] = 1;
-  return 1;
-}
-
-/* Columns of the table (after index, the keys, status, exit_code, error). */
-static const char *const COLS[] = {
-    "converged", "iterations", "residual", "speed_hz", "speed_rpm", "load_x_N",
-    "load_y_N", "e_x_m", "e_y_m", "eccentricity_ratio", "attitude_angle_deg",
-    "sommerfeld", "h_min_m", "p_max_Pa", "T_max_C", "power_loss_W",
-    "flow_leading_edge_m3s", "flow_trailing_edge_m3s", "flow_side_leakage_m3s",
-    "journal_temperature_C", "supply_temperature_C", "thd_iterations",
-    "warnings"};
-#define N_COLS ((int)(sizeof COLS / sizeof COLS[0]))
-static const char *const PAD_COLS[] = {"tilt_rad", "h_min_m", "p_max_Pa",
-                                       "T_max_C", "T_75_C"};
-#define N_PAD_COLS 5
-
-int tpjb_io_sweep_record(const tpjb_io_sweep *s, const char *dir, int k,
-                         const tpjb_case *c, int status, int exit_code,
-                         const char *message, const tpjb_bearing_result *r,
-                         tpjb_ctx *ctx) {
-  json_t *o = json_object();
-  /* the design warnings (docs/user/output.md "Warnings"); a physically
-   * meaningless result is exit 4, as `tpjb run` gives it */
-  tpjb_warnings wl;
-  tpjb_warnings_init(&wl);
-  if (r && c) {
-    wl = r->warnings;
-    if (!wl.computed) tpjb_bearing_warnings(c, r, &wl, ctx);
-    int f = tpjb_warnings_fatal(&wl);
-    if (f >= 0 && exit_code == 0) {
-      status = TPJB_ERR_NO_SOLUTION;
-      exit_code = 4;
-      message = wl.w[f].message;
-    }
-  }
-  json_object_set_new(o, "index", json_integer(k));
-  json_object_set_new(o, "plan_hash", json_string(s->plan_hash));
-  json_t *vals = json_object();
-  for (int i = 0; i < s->n_keys; i++)
-    json_object_set_new(vals, s->keys[i].path,
-                        json_string(s->keys[i].vals[value_index(s, k, i)]));
-  json_object_set_new(o, "values", vals);
-  json_object_set_new(o, "status", json_string(tpjb_strerror(status)));
-  json_object_set_new(o, "exit_code", json_integer(exit_code));
-  json_object_set_new(o, "error", message && *message && status != TPJB_SUCCESS
-                                      ? json_string(message) : json_null());
-  if (r && c) {
-    int thd = c->model.level >= TPJB_LEVEL_THD;
-    double Ts = thd ? r->T_supply : tpjb_operating_supply_temperature(&c->operating);
-    double Tj = thd ? r->T_journal : isnan(c->operating.T_journal) ? Ts : c->operating.T_journal;
-    double v[N_COLS] = {
-        r->converged, r->iterations, r->residual,
-        c->operating.speed / (2 * TPJB_PI), c->operating.speed * 60 / (2 * TPJB_PI),
-        r->load[0], r->load[1], r->journal[0], r->journal[1],
-        r->eccentricity_ratio, r->attitude_angle * RAD2DEG, r->sommerfeld,
-        r->h_min, r->p_max, K2C(r->T_max), r->power_loss, r->flow_lead,
-        r->flow_trail, r->flow_side, K2C(Tj), K2C(Ts), r->thd_iterations,
-        wl.n + wl.dropped};
-    json_t *row = json_object();
-    for (int i = 0; i < N_COLS; i++) {
-      if (i == 0) json_object_set_new(row, COLS[i], json_boolean(r->converged));
-      else if (i == 1 || i >= N_COLS - 2) /* thd_iterations, warnings */
-        json_object_set_new(row, COLS[i], json_integer((json_int_t)v[i]));
-      else json_object_set_new(row, COLS[i], tpjb__json_num(v[i]));
-    }
-    for (int p = 0; p < r->n_pads; p++) {
-      const tpjb_pad_result *pr = &r->pads[p];
-      double pv[N_PAD_COLS] = {pr->q[TPJB_Q_TILT], pr->h_min, pr->p_max,
-                               K2C(pr->T_max), K2C(thd ? pr->T_75 : Ts)};
-      for (int q = 0; q < N_PAD_COLS; q++) {
-        char name[48];
-        snprintf(name, sizeof name, "pad%d_%s", p + 1, PAD_COLS[q]);
-        json_object_set_new(row, name, tpjb__json_num(pv[q]));
-      }
-    }
-    json_object_set_new(o, "row", row);
-    json_object_set_new(o, "warnings", tpjb__warnings_json(&wl));
-  } else {
-    json_object_set_new(o, "row", json_null());
-  }
-  char path[1200];
-  record_path(dir, k, path, sizeof path);
-  int st = write_json(path, o, ctx);
-  json_decref(o);
-  if (!st && k >= 0 && k < s->n_points) s->state->done[k] = 1;
-  return st;
-}
-
-/* ---- the table ------------------------------------------------------------ */
-
-double tpjb__sweep_value(const tpjb__sweep_table *t, int point, int col) {
-  if (col < 0 || col >= t->n_cols || point < 0 || point >= t->n_points) return NAN;
-  return t->v[(size_t)point * t->n_cols + col];
-}
-
-int tpjb__sweep_col(const tpjb__sweep_table *t, const char *name) {
-  for (int c = 0; c < t->n_cols; c++)
-    if (!strcmp(t->cols[c], name)) return c;
-  return -1;
-}
-
-int tpjb__sweep_groups(const tpjb__sweep_table *t) { return t->n_groups; }
-
-int tpjb__sweep_group_points(const tpjb__sweep_table *t, int g, int xc,
-                             int *idx) {
-  int m = 0;
-  for (int k = 0; k < t->n_points; k++)
-    if (t->group[k] == g) {
-      double x = tpjb__sweep_value(t, k, xc);
-      int a = m++;
-      while (a > 0 && tpjb__sweep_value(t, idx[a - 1], xc) > x) {
-        idx[a] = idx[a - 1];
-        a--;
-      }
-      idx[a] = k;
-    }
-  return m;
-}
-
-void tpjb__sweep_group_label(const tpjb__sweep_table *t, int g, char *buf,
-                             size_t n) {
-  snprintf(buf, n, "%s", g >= 0 && g < t->n_groups ? t->glabel[g] : "");
-}
-
-static void csv_text(tpjb__sbuf *b, const char *s) {
-  int q = strpbrk(s, ",\"\n") != NULL;
-  if (!q) {
-    tpjb__sbuf_printf(b, "%s", s);
-    return;
-  }
-  tpjb__sbuf_printf(b, "\"");
-  for (; *s; s++) {
-    if (*s == '"') tpjb__sbuf_printf(b, "\"\"");
-    else if (*s == '\n') tpjb__sbuf_printf(b, " ");
-    else tpjb__sbuf_append(b, s, 1);
-  }
-  tpjb__sbuf_printf(b, "\"");
-}
-
-int tpjb_io_sweep_finish(const tpjb_io_sweep *s, const char *dir,
-                         unsigned plot_formats, int *n_missing, int *n_failed,
-                         int *worst, tpjb_ctx *ctx) {
-  *n_missing = *n_failed = *worst = 0;
-  int npc = s->max_pads * N_PAD_COLS;
-  int ncols = N_COLS + npc;
-  tpjb__sweep_table t;
-  memset(&t, 0, sizeof t);
-  snprintf(t.case_name, sizeof t.case_name, "%s", s->base.name);
-  t.n_cols = ncols;
-  t.cols = calloc(ncols, sizeof *t.cols);
-  t.v = malloc((size_t)s->n_points * ncols * sizeof *t.v);
-  t.group = calloc(s->n_points, sizeof *t.group);
-  int *ids = calloc(s->n_points, sizeof *ids);
-  /* the text and integer columns per recorded row, for sweep.h5 (the
-   * strings are borrowed from the plan and the records) */
-  int h5 = s->out.format == TPJB_FORMAT_HDF5;
-  int *codes = h5 ? calloc(s->n_points, sizeof *codes) : NULL;
-  const char **texts = h5 ? calloc((size_t)s->n_points * (s->n_keys + 2), sizeof *texts)
-                          : NULL;
-  if (!t.cols || !t.v || !t.group || !ids || (h5 && (!codes || !texts))) {
-    free(t.cols);
-    free(t.v);
-    free(t.group);
-    free(ids);
-    free(codes);
-    free(texts);
-    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "sweep table: out of memory");
-  }
-  for (int c = 0; c < N_COLS; c++) snprintf(t.cols[c], 48, "%s", COLS[c]);
-  for (int p = 0; p < s->max_pads; p++)
-    for (int q = 0; q < N_PAD_COLS; q++)
-      snprintf(t.cols[N_COLS + p * N_PAD_COLS + q], 48, "pad%d_%s", p + 1, PAD_COLS[q]);
-  /* the x key of the plots: speed when swept, else the last key; groups:
-   * the combinations of the other keys */
-  int xkey = s->n_keys - 1;
-  for (int i = 0; i < s->n_keys; i++)
-    if (!strcmp(s->keys[i].path, "operating.speed")) xkey = i;
-  int ngroups = 1;
-  for (int i = 0; i < s->n_keys; i++)
-    if (i != xkey) ngroups *= s->keys[i].n;
-  t.n_groups = ngroups;
-  t.glabel = calloc(ngroups, sizeof *t.glabel);
-
-  tpjb__sbuf csv = {0};
-  tpjb__sbuf_printf(&csv, "index");
-  for (int i = 0; i < s->n_keys; i++) {
-    tpjb__sbuf_printf(&csv, ",");
-    csv_text(&csv, s->keys[i].path);
-  }
-  tpjb__sbuf_printf(&csv, ",status,exit_code,error");
-  for (int c = 0; c < ncols; c++) tpjb__sbuf_printf(&csv, ",%s", t.cols[c]);
-  tpjb__sbuf_printf(&csv, "\n");
-  json_t *points = json_array();
-  int st = TPJB_SUCCESS, m = 0;
-  for (int k = 0; k < s->n_points && !st; k++) {
-    char path[1200];
-    record_path(dir, k, path, sizeof path);
-    if (access(path, F_OK) != 0) {
-      (*n_missing)++;
-      continue;
-    }
-    json_error_t e;
-    json_t *rec = json_load_file(path, 0, &e);
-    const char *rh = rec ? json_string_value(json_object_get(rec, "plan_hash")) : NULL;
-    if (!rec || json_integer_value(json_object_get(rec, "index")) != k || !rh ||
-        strcmp(rh, s->plan_hash)) {
-      /* not this plan's record of point k: not used (the next run drops
-       * it and computes the point) */
-      json_decref(rec);
-      (*n_missing)++;
-      continue;
-    }
-    int code = (int)json_integer_value(json_object_get(rec, "exit_code"));
-    const char *status = json_string_value(json_object_get(rec, "status"));
-    const char *err = json_string_value(json_object_get(rec, "error"));
-    json_t *row = json_object_get(rec, "row");
-    if (code) (*n_failed)++;
-    if (code > *worst) *worst = code;
-    tpjb__sbuf_printf(&csv, "%d", k);
-    for (int i = 0; i < s->n_keys; i++) {
-      tpjb__sbuf_printf(&csv, ",");
-      csv_text(&csv, s->keys[i].vals[value_index(s, k, i)]);
-    }
-    tpjb__sbuf_printf(&csv, ",%s,%d,", status ? status : "", code);
-    if (err) csv_text(&csv, err);
-    for (int c = 0; c < ncols; c++) {
-      json_t *x = json_is_object(row) ? json_object_get(row, t.cols[c]) : NULL;
-      double v = json_is_boolean(x) ? (double)json_is_true(x)
-                 : json_is_number(x) ? json_number_value(x) : NAN;
-      t.v[(size_t)m * ncols + c] = v;
-      if (json_is_boolean(x)) tpjb__sbuf_printf(&csv, ",%s", json_is_true(x) ? "true" : "false");
-      else if (json_is_integer(x)) tpjb__sbuf_printf(&csv, ",%lld", (long long)json_integer_value(x));
-      else if (isfinite(v)) tpjb__sbuf_printf(&csv, ",%.10g", v);
-      else tpjb__sbuf_printf(&csv, ",");
-    }
-    tpjb__sbuf_printf(&csv, "\n");
-    int g = 0;
-    for (int i = 0; i < s->n_keys; i++)
-      if (i != xkey) g = g * s->keys[i].n + value_index(s, k, i);
-    t.group[m] = g;
-    if (t.glabel && !t.glabel[g][0]) {
-      size_t j = 0;
-      for (int i = 0; i < s->n_keys && j < 96; i++)
-        if (i != xkey)
-        {
-          const char *sh = strrchr(s->keys[i].path, '.'); /* short name */
-          j += (size_t)snprintf(t.glabel[g] + j, 96 - j, "%s%s=%s", j ? ", " : "",
-                                sh ? sh + 1 : s->keys[i].path,
-                                s->keys[i].vals[value_index(s, k, i)]);
-        }
-      if (!j) snprintf(t.glabel[g], 96, "all points");
-    }
-    ids[m] = k;
-    if (h5) {
-      codes[m] = code;
-      for (int i = 0; i < s->n_keys; i++)
-        texts[(size_t)i * s->n_points + m] = s->keys[i].vals[value_index(s, k, i)];
-      texts[(size_t)s->n_keys * s->n_points + m] = status;
-      texts[(size_t)(s->n_keys + 1) * s->n_points + m] = err;
-    }
-    m++;
-    json_array_append_new(points, rec); /* keeps status and err alive */
-  }
-  t.n_points = m;
-  if (!st) {
-    char path[1200];
-    snprintf(path, sizeof path, "%s/sweep.csv", dir);
-    st = tpjb__sbuf_write(&csv, path, ctx);
-  }
-  if (!st && h5) { /* the same columns, in the order of sweep.csv */
-    int nh = 1 + s->n_keys + 3 + ncols;
-    tpjb__table_col *hc = calloc(nh, sizeof *hc);
-    if (!hc) {
-      st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "sweep table: out of memory");
-    } else {
-      int q = 0;
-      hc[q++] = (tpjb__table_col){"index", TPJB__COL_INT, ids, NULL, NULL, 0};
-      for (int i = 0; i < s->n_keys; i++)
-        hc[q++] = (tpjb__table_col){s->keys[i].path, TPJB__COL_TEXT, NULL,
-                                    texts + (size_t)i * s->n_points, NULL, 0};
-      hc[q++] = (tpjb__table_col){"status", TPJB__COL_TEXT, NULL,
-                                  texts + (size_t)s->n_keys * s->n_points, NULL, 0};
-      hc[q++] = (tpjb__table_col){"exit_code", TPJB__COL_INT, codes, NULL, NULL, 0};
-      hc[q++] = (tpjb__table_col){"error", TPJB__COL_TEXT, NULL,
-                                  texts + (size_t)(s->n_keys + 1) * s->n_points, NULL, 0};
-      for (int c = 0; c < ncols; c++)
-        hc[q++] = (tpjb__table_col){t.cols[c], TPJB__COL_REAL, NULL, NULL, t.v + c, ncols};
-      st = tpjb__sweep_write_hdf5(dir, s->base.name, m, hc, q, ctx);
-      free(hc);
-    }
-  }
-  if (!st) {
-    json_t *o = json_object();
-    json_object_set_new(o, "case", json_string(s->base.name));
-    json_t *keys = json_array();
-    for (int i = 0; i < s->n_keys; i++) json_array_append_new(keys, json_string(s->keys[i].path));
-    json_object_set_new(o, "keys", keys);
-    json_object_set_new(o, "points_planned", json_integer(s->n_points));
-    json_object_set_new(o, "points_recorded", json_integer(m));
-    json_object_set_new(o, "points_failed", json_integer(*n_failed));
-    json_t *cols = json_array();
-    for (int c = 0; c < ncols; c++) json_array_append_new(cols, json_string(t.cols[c]));
-    json_object_set_new(o, "columns", cols);
-    json_object_set_new(o, "points", points);
-    points = NULL;
-    char path[1200];
-    snprintf(path, sizeof path, "%s/sweep.json", dir);
-    st = write_json(path, o, ctx);
-    json_decref(o);
-  }
-  json_decref(points);
-  tpjb__sbuf_free(&csv);
-  if (!st && plot_formats && m > 0 && t.glabel)
-    st = tpjb__sweep_plots(dir, &t, plot_formats, ctx);
-  free(t.cols);
-  free(t.v);
-  free(t.group);
-  free(t.glabel);
-  free(ids);
-  free(codes);
-  free(texts);
-  return st;
-}
+const char *tpjb_sweep_plan_hash(const tpjb_sweep *s) { return s->plan_hash; }

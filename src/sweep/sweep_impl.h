@@ -1,51 +1,60 @@
-/* tpjb io: the sweep table as the sweep plots read it (sweep.c, plot.c).
- * Not public. */
+/* tpjb sweep: the plan's private body, shared by the files of src/sweep
+ * (plan.c, records.c, table.c, runner.c). Not public. */
 #ifndef TPJB_SWEEP_IMPL_H
 #define TPJB_SWEEP_IMPL_H
 
-#include "tpjb/io.h"
+#include <jansson.h>
+
+#include "tpjb/sweep.h"
+
+#define MAX_SWEEP_KEYS 8
 
 typedef struct {
-  char case_name[128];
-  int n_points, n_cols;
-  char (*cols)[48];   /* column names of the numeric table */
-  double *v;          /* n_points x n_cols, NAN: failed point or no value */
-  int *group;         /* per point: the combination of the keys other than
-                         the x key (speed when swept, else the last key) */
-  int n_groups;
-  char (*glabel)[96]; /* per group: "operating.load[2]=-1000, ..." */
-} tpjb__sweep_table;
+  char path[200];
+  int n;
+  char **vals;
+} sweep_key;
 
-double tpjb__sweep_value(const tpjb__sweep_table *t, int point, int col);
-int tpjb__sweep_col(const tpjb__sweep_table *t, const char *name); /* -1 */
-int tpjb__sweep_groups(const tpjb__sweep_table *t);
-/* Points of group g in ascending order of column xc; returns the count. */
-int tpjb__sweep_group_points(const tpjb__sweep_table *t, int g, int xc,
-                             int *idx);
-void tpjb__sweep_group_label(const tpjb__sweep_table *t, int g, char *buf,
-                             size_t n);
+struct tpjb_sweep {
+  char *source;
+  char *text;
+  size_t len;
+  char **sets;
+  int n_sets;
+  tpjb_io_output out;
+  tpjb_case base;
+  int n_keys;
+  sweep_key keys[MAX_SWEEP_KEYS];
+  int n_points;
+  int n_chains;
+  int warm;
+  int max_pads;
+  char plan_hash[20]; /* of the plan (sweep_plan.json without version) */
+  /* what the folder holds, learnt as the sweep goes (the sweep itself is
+   * shared read-only by the threads; each point is one thread's) */
+  struct sweep_state {
+    unsigned char *done; /* n_points: 1 = a record of this plan is there */
+    int dropped;         /* records found by prepare and not used */
+    int other;           /* the folder held another plan */
+  } *state;
+};
 
-/* The sweep plots (plot.c): DIR/plots/sweep_*.png|svg. */
-int tpjb__sweep_plots(const char *dir, const tpjb__sweep_table *t,
-                      unsigned formats, tpjb_ctx *ctx);
+/* Value index of key i at point k (plan.c). */
+int tpjb__sweep_value_index(const tpjb_sweep *s, int k, int i);
+/* The plan as sweep_plan.json has it; stamped: with its hash and the
+ * program version (plan.c). New reference. */
+json_t *tpjb__sweep_plan_json(const tpjb_sweep *s, int stamped);
 
-/* One column of the table as sweep.csv has it, for DIR/sweep.h5. */
-typedef enum { TPJB__COL_INT = 0, TPJB__COL_TEXT, TPJB__COL_REAL } tpjb__col_kind;
-typedef struct {
-  const char *name;
-  tpjb__col_kind kind;
-  const int *i;          /* INT: one per row */
-  const char *const *s;  /* TEXT: one per row (NULL: empty) */
-  const double *v;       /* REAL: v[row * stride]; NAN: no value */
-  int stride;
-} tpjb__table_col;
+/* DIR/points/pNNNNNN.json of point k (records.c). */
+void tpjb__sweep_record_path(const char *dir, int k, char *path, size_t n);
+/* o as indented JSON text into path, whole or not at all (records.c). */
+int tpjb__sweep_write_json(const char *path, json_t *o, tpjb_ctx *ctx);
 
-/* DIR/sweep.h5 (hdf5.c; layout in docs/user/output.md): the case name,
- * the column names in order, one dataset per column, and for the REAL
- * columns which rows have a value. Whole or not at all; TPJB_ERR_IO when
- * built without HDF5. */
-int tpjb__sweep_write_hdf5(const char *dir, const char *case_name,
-                           int n_rows, const tpjb__table_col *cols,
-                           int n_cols, tpjb_ctx *ctx);
+/* The table's numeric columns after index, the keys, status, exit_code and
+ * error; then per pad N the pad columns "padN_<name>" (records.c). */
+extern const char *const tpjb__sweep_cols[];
+extern const int tpjb__sweep_n_cols;
+extern const char *const tpjb__sweep_pad_cols[];
+extern const int tpjb__sweep_n_pad_cols;
 
 #endif

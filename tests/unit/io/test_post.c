@@ -14,6 +14,7 @@
 
 #include "io/post_impl.h"
 #include "test.h"
+#include "tpjb/sweep.h"
 
 #ifdef TPJB_HAVE_HDF5
 #include <hdf5.h>
@@ -282,54 +283,54 @@ static void test_plan(tpjb_ctx *ctx) {
   const char *specs[] = {"operating.speed=1000 rpm:3000 rpm:3",
                          "operating.load[2]=-100, -200,-300,-400"};
   const char *sets[] = {"mesh.circumferential=12"};
-  tpjb_io_sweep *s = NULL;
-  CHECK_STATUS(tpjb_io_sweep_create("plain-journal", sets, 1, specs, 2, ctx, &s), 0);
+  tpjb_sweep *s = NULL;
+  CHECK_STATUS(tpjb_sweep_create("plain-journal", sets, 1, specs, 2, ctx, &s), 0);
   if (!s) return;
-  CHECK(tpjb_io_sweep_n_points(s) == 12);
-  CHECK(tpjb_io_sweep_n_keys(s) == 2);
-  CHECK_STR(tpjb_io_sweep_key(s, 1), "operating.load[2]");
-  CHECK(tpjb_io_sweep_warm(s));
+  CHECK(tpjb_sweep_n_points(s) == 12);
+  CHECK(tpjb_sweep_n_keys(s) == 2);
+  CHECK_STR(tpjb_sweep_key(s, 1), "operating.load[2]");
+  CHECK(tpjb_sweep_warm(s));
   char label[256];
-  tpjb_io_sweep_point_label(s, 5, label, sizeof label);
+  tpjb_sweep_point_label(s, 5, label, sizeof label);
   CHECK_STR(label, "operating.speed=2000 rpm, operating.load[2]=-200");
   /* chains: along the last key, every point exactly once */
   int seen[12] = {0};
-  for (int ch = 0; ch < tpjb_io_sweep_n_chains(s); ch++) {
+  for (int ch = 0; ch < tpjb_sweep_n_chains(s); ch++) {
     int first, n;
-    tpjb_io_sweep_chain(s, ch, &first, &n);
+    tpjb_sweep_chain(s, ch, &first, &n);
     CHECK(n >= 1 && n <= TPJB_SWEEP_CHAIN);
     CHECK(first / 4 == (first + n - 1) / 4); /* one value of the speed */
     for (int j = 0; j < n; j++) seen[first + j]++;
   }
   for (int k = 0; k < 12; k++) CHECK(seen[k] == 1);
   tpjb_case c;
-  CHECK_STATUS(tpjb_io_sweep_point_case(s, 11, NULL, &c, ctx), 0);
+  CHECK_STATUS(tpjb_sweep_point_case(s, 11, NULL, &c, ctx), 0);
   CHECK_CLOSE(c.operating.speed, 3000 * 2 * TPJB_PI / 60, 1e-12, 0);
   CHECK_CLOSE(c.operating.load[1], -400, 1e-12, 0);
   CHECK(c.mesh.nx == 12);
-  tpjb_io_sweep_destroy(&s);
+  tpjb_sweep_destroy(&s);
   CHECK(s == NULL);
 
   /* a long last key is cut into chains of at most TPJB_SWEEP_CHAIN */
   const char *one[] = {"operating.speed=1:25:25"};
-  CHECK_STATUS(tpjb_io_sweep_create("plain-journal", NULL, 0, one, 1, ctx, &s), 0);
+  CHECK_STATUS(tpjb_sweep_create("plain-journal", NULL, 0, one, 1, ctx, &s), 0);
   if (s) {
-    CHECK(tpjb_io_sweep_n_chains(s) == 3);
+    CHECK(tpjb_sweep_n_chains(s) == 3);
     int total = 0;
     for (int ch = 0; ch < 3; ch++) {
       int first, n;
-      tpjb_io_sweep_chain(s, ch, &first, &n);
+      tpjb_sweep_chain(s, ch, &first, &n);
       CHECK(first == total);
       total += n;
     }
     CHECK(total == 25);
-    tpjb_io_sweep_destroy(&s);
+    tpjb_sweep_destroy(&s);
   }
   /* a non-operating last key: no warm start */
   const char *mesh[] = {"mesh.circumferential=8,16"};
-  CHECK_STATUS(tpjb_io_sweep_create("plain-journal", NULL, 0, mesh, 1, ctx, &s), 0);
-  if (s) CHECK(!tpjb_io_sweep_warm(s));
-  tpjb_io_sweep_destroy(&s);
+  CHECK_STATUS(tpjb_sweep_create("plain-journal", NULL, 0, mesh, 1, ctx, &s), 0);
+  if (s) CHECK(!tpjb_sweep_warm(s));
+  tpjb_sweep_destroy(&s);
 
   /* bad specs */
   const char *bad[][1] = {{"operating.speed"},
@@ -341,7 +342,7 @@ static void test_plan(tpjb_ctx *ctx) {
   const char *want[] = {"expected KEY=LIST", "cannot convert", "empty value",
                         "count must be", "cannot be swept", "bearing.length"};
   for (int i = 0; i < 6; i++) {
-    CHECK_STATUS(tpjb_io_sweep_create("plain-journal", NULL, 0, bad[i], 1, ctx, &s),
+    CHECK_STATUS(tpjb_sweep_create("plain-journal", NULL, 0, bad[i], 1, ctx, &s),
                  TPJB_ERR_INPUT);
     CHECK(s == NULL);
     const char *m = tpjb_ctx_message(ctx);
@@ -350,7 +351,7 @@ static void test_plan(tpjb_ctx *ctx) {
       CHECK(0);
     }
   }
-  CHECK_STATUS(tpjb_io_sweep_create("plain-journal", NULL, 0, NULL, 0, ctx, &s),
+  CHECK_STATUS(tpjb_sweep_create("plain-journal", NULL, 0, NULL, 0, ctx, &s),
                TPJB_ERR_INPUT);
 }
 

@@ -5,7 +5,7 @@
 #include <jansson.h>
 
 #include "test.h"
-#include "tpjb/io.h"
+#include "tpjb/analysis.h"
 #include "tpjb/tpjb.h"
 
 /* JSON text with every "timing_s" value removed, re-dumped. */
@@ -54,14 +54,14 @@ int main(void) {
     CHECK_STATUS(tpjb_bearing_create(c, ctx, &b), 0);
     CHECK(tpjb_bearing_solve_static(b, ctx, r) >= 0);
     char *ref = tpjb_io_summary_json(c, r, ctx), *js = NULL;
-    tpjb_io_case_in in = {"florence-five-pad", NULL, NULL, 0};
-    CHECK(tpjb_io_run_document(&in, &js, ctx) >= 0);
+    tpjb_analysis_in in = {"florence-five-pad", NULL, NULL, 0};
+    CHECK(tpjb_analysis_run_document(&in, NULL, &js, ctx) >= 0);
     CHECK(js && ref && same_json(js, ref));
     /* the same case as text */
     const char *text = tpjb_io_builtin_text("florence-five-pad");
-    tpjb_io_case_in tin = {"florence-five-pad", text, NULL, 0};
+    tpjb_analysis_in tin = {"florence-five-pad", text, NULL, 0};
     char *js2 = NULL;
-    CHECK(tpjb_io_run_document(&tin, &js2, ctx) >= 0);
+    CHECK(tpjb_analysis_run_document(&tin, NULL, &js2, ctx) >= 0);
     CHECK(js2 && same_json(js2, ref));
     free(js);
     free(js2);
@@ -74,37 +74,37 @@ int main(void) {
   {
     const double freq[2] = {0.5, 1.0}, speeds[2] = {2 * TPJB_PI * 50, 2 * TPJB_PI * 80};
     const int ratio[2] = {1, 1};
-    const tpjb_io_coeffs_request rq = {freq, ratio, 2, speeds, 2, 0};
+    const tpjb_analysis_coeffs_request rq = {freq, ratio, 2, speeds, 2, 0};
     tpjb_case *c = malloc(sizeof *c);
     tpjb_bearing *b = NULL;
-    tpjb_io_coeffs_calc *k = NULL;
+    tpjb_analysis_coeffs *k = NULL;
     CHECK_STATUS(tpjb_io_case_read("dtu-two-pad", NULL, 0, c, ctx), 0);
     CHECK_STATUS(tpjb_bearing_create(c, ctx, &b), 0);
-    CHECK_STATUS(tpjb_io_coeffs_calc_create(c, b, &rq, &k, ctx), 0);
-    CHECK(tpjb_io_coeffs_calc_point(k, ctx) >= 0);
-    CHECK_STATUS(tpjb_io_coeffs_calc_speed(k, 0, ctx), 0);
-    CHECK_STATUS(tpjb_io_coeffs_calc_speed(k, 1, ctx), 0);
-    const tpjb_io_coeffs *d = tpjb_io_coeffs_calc_doc(k);
+    CHECK_STATUS(tpjb_analysis_coeffs_create(c, b, &rq, &k, ctx), 0);
+    CHECK(tpjb_analysis_coeffs_point(k, ctx) >= 0);
+    CHECK_STATUS(tpjb_analysis_coeffs_speed(k, 0, ctx), 0);
+    CHECK_STATUS(tpjb_analysis_coeffs_speed(k, 1, ctx), 0);
+    const tpjb_io_coeffs *d = tpjb_analysis_coeffs_doc(k);
     CHECK(d->n_speeds == 2 && d->speeds[1].full && d->speeds[1].n_red == 2);
     /* the synchronous reduction at the operating point is at its speed */
     CHECK_CLOSE(d->point.red[1].Omega, c->operating.speed, 1e-15, 0);
     char *ref = tpjb_io_coeffs_json(d, ctx), *js = NULL;
-    tpjb_io_case_in in = {"dtu-two-pad", NULL, NULL, 0};
-    CHECK(tpjb_io_coeffs_document(&in, &rq, &js, ctx) >= 0);
+    tpjb_analysis_in in = {"dtu-two-pad", NULL, NULL, 0};
+    CHECK(tpjb_analysis_coeffs_document(&in, &rq, &js, ctx) >= 0);
     CHECK(js && ref && same_json(js, ref));
     free(js);
     free(ref);
-    tpjb_io_coeffs_calc_destroy(&k);
+    tpjb_analysis_coeffs_destroy(&k);
     tpjb_bearing_destroy(&b);
     free(c);
   }
   /* rotor: from the built-in name and from its text */
   {
-    tpjb_io_case_in in = {"rotor-paper000-w1", NULL, NULL, 0};
-    tpjb_io_case_in tin = {"rotor-paper000-w1", tpjb_io_builtin_text("rotor-paper000-w1"), NULL, 0};
+    tpjb_analysis_in in = {"rotor-paper000-w1", NULL, NULL, 0};
+    tpjb_analysis_in tin = {"rotor-paper000-w1", tpjb_io_builtin_text("rotor-paper000-w1"), NULL, 0};
     char *a = NULL, *b = NULL;
-    CHECK(tpjb_io_rotor_document(&in, &a, ctx) >= 0);
-    CHECK(tpjb_io_rotor_document(&tin, &b, ctx) >= 0);
+    CHECK(tpjb_analysis_rotor_document(&in, &a, ctx) >= 0);
+    CHECK(tpjb_analysis_rotor_document(&tin, &b, ctx) >= 0);
     CHECK(a && b && same_json(a, b) && strstr(a, "\"campbell\""));
     free(a);
     free(b);
@@ -112,19 +112,19 @@ int main(void) {
   /* failures: status, no document, the located message */
   {
     const char *sets[1] = {"operating.speed=-3 kg"};
-    tpjb_io_case_in in = {"dtu-two-pad", NULL, sets, 1};
+    tpjb_analysis_in in = {"dtu-two-pad", NULL, sets, 1};
     char *js = (char *)1;
-    CHECK_STATUS(tpjb_io_run_document(&in, &js, ctx), TPJB_ERR_INPUT);
+    CHECK_STATUS(tpjb_analysis_run_document(&in, NULL, &js, ctx), TPJB_ERR_INPUT);
     CHECK(js == NULL && strstr(tpjb_ctx_message(ctx), "operating.speed"));
-    tpjb_io_case_in bad = {NULL, "bearing:\n  type: fixed\n", NULL, 0};
-    CHECK_STATUS(tpjb_io_rotor_document(&bad, &js, ctx), TPJB_ERR_INPUT);
+    tpjb_analysis_in bad = {NULL, "bearing:\n  type: fixed\n", NULL, 0};
+    CHECK_STATUS(tpjb_analysis_rotor_document(&bad, &js, ctx), TPJB_ERR_INPUT);
     CHECK(js == NULL && !strncmp(tpjb_ctx_message(ctx), "<case text>:", 12));
     const char *nc[2] = {"solver.max_iter=1", "solver.sequencing=false"};
-    tpjb_io_case_in inc = {"florence-five-pad", NULL, nc, 2};
+    tpjb_analysis_in inc = {"florence-five-pad", NULL, nc, 2};
     const double f1 = 1.0;
     const int r1 = 1;
-    const tpjb_io_coeffs_request rq = {&f1, &r1, 1, NULL, 0, 0};
-    CHECK_STATUS(tpjb_io_coeffs_document(&inc, &rq, &js, ctx), TPJB_ERR_NOT_CONVERGED);
+    const tpjb_analysis_coeffs_request rq = {&f1, &r1, 1, NULL, 0, 0};
+    CHECK_STATUS(tpjb_analysis_coeffs_document(&inc, &rq, &js, ctx), TPJB_ERR_NOT_CONVERGED);
     CHECK(js && strstr(js, "\"converged\": false") && strstr(js, "\"coefficients_full\": null"));
     free(js);
   }

@@ -1,0 +1,206 @@
+/* tpjb analysis: the analysis sequences of the commands `tpjb run`,
+ * `coeffs`, `stability` and `rotor` (docs/user/cli.md) as library
+ * functions, and what each writes into a results folder, in order. The
+ * CLI parses arguments, calls these and prints; the Python module calls
+ * the document functions. The layer above io (case reading and writers)
+ * and below sweep (docs/dev/code.md "Layers").
+ *
+ * Statuses as everywhere (core.h): negative an error with the located
+ * message in the context, positive a warning. A result that stands with a
+ * failure (not converged: TPJB_ERR_NOT_CONVERGED) is said so per call. */
+#ifndef TPJB_ANALYSIS_H
+#define TPJB_ANALYSIS_H
+
+#include "tpjb/io.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Standard gravity g_n (m/s^2): the default rotor mass of the stability
+ * analysis (coefficients.md D9). */
+#define TPJB_STANDARD_GRAVITY 9.80665
+
+/* The exit code a command gives for a status (docs/user/cli.md "Exit
+ * codes"): 0 success or a warning, 2 bad input, 3 not converged, 4 no
+ * physical solution, 5 an output cannot be written, 1 anything else. */
+int tpjb_analysis_exit_code(int status);
+
+/* ---- The case ------------------------------------------------------------ */
+
+/* A case as a caller names it: a file path or built-in name, or its text. */
+typedef struct {
+  const char *source;     /* file path or built-in name (NULL: the default
+                             case); with text: the name in messages */
+  const char *text;       /* YAML (or JSON) text of the case, or NULL */
+  const char *const *sets; /* "key.path=value" overrides */
+  int n_sets;
+} tpjb_analysis_in;
+/* Read and check the case (tpjb_io_case_read or tpjb_io_case_parse). */
+int tpjb_analysis_read_case(const tpjb_analysis_in *in, tpjb_case *c, tpjb_ctx *ctx);
+
+/* ---- tpjb run (documents.c, pipeline.c) ---------------------------------- */
+
+/* The static equilibrium of b (created from c) into *res
+ * (tpjb_bearing_solve_static, equilibrium.md), then, when the result
+ * stands (status >= 0 or TPJB_ERR_NOT_CONVERGED), the design warnings of
+ * it into res->warnings (docs/user/output.md "Warnings";
+ * tpjb_warnings_fatal names one that makes the result physically
+ * meaningless: exit 4). Returns the solve's status. */
+int tpjb_analysis_run(const tpjb_case *c, tpjb_bearing *b, tpjb_bearing_result *res,
+                      tpjb_ctx *ctx);
+/* What `tpjb run -o DIR` writes, in this order (docs/user/output.md):
+ * summary.json and padN.csv (tpjb_io_write_results), case.json, with
+ * oo->format HDF5 results.h5, with oo->vtk the ParaView files, with
+ * oo->plots the plots, with oo->report report.html (drawn from the
+ * folder's files). oo NULL: the first two only. Stops at the first that
+ * fails (its status; the files written before stay). The folder is the
+ * caller's to hold (tpjb_io_folder_hold). */
+int tpjb_analysis_write_run(const char *dir, const tpjb_case *c, const tpjb_bearing *b,
+                            const tpjb_bearing_result *res, const tpjb_io_output *oo,
+                            tpjb_ctx *ctx);
+/* The summary document of `tpjb run --json` (malloc'd JSON text in *json,
+ * caller frees), and with dir the folder tpjb_analysis_write_run(oo NULL)
+ * writes. Returns the status as the command has it: negative with *json
+ * NULL on failure; TPJB_ERR_NOT_CONVERGED, or TPJB_ERR_NO_SOLUTION for a
+ * fatal design warning, with the document; a positive warning with it. */
+int tpjb_analysis_run_document(const tpjb_analysis_in *in, const char *dir,
+                               char **json, tpjb_ctx *ctx);
+
+/* ---- tpjb coeffs (documents.c, pipeline.c) ------------------------------- */
+
+/* What `tpjb coeffs` computes: reduced coefficients (coefficients.md D4)
+ * at n_freq whirl frequencies (rad/s, or with ratio[k] a ratio of the
+ * running speed) at the case's operating point and at n_speeds speeds
+ * (rad/s, each equilibrium warm-started from the previous one, in that
+ * order). */
+typedef struct {
+  const double *freq;
+  const int *ratio;       /* NULL: none is a ratio */
+  int n_freq;             /* >= 1 */
+  const double *speeds;
+  int n_speeds;
+  int massless_pads;      /* leave the pad inertia out of the reduction */
+} tpjb_analysis_coeffs_request;
+
+/* The steps of the coefficients, for callers that write files between
+ * them (tpjb coeffs): create on a created bearing b of c (both borrowed,
+ * the request copied), _point solves the operating point (with its design
+ * warnings into the result's warnings) and its coefficients
+ * (TPJB_ERR_NOT_CONVERGED: the document then has no coefficients), _speed
+ * row i of the speed table in order (after a _point that gave
+ * coefficients; tpjb_dyncoef_at_speed), _doc the document so far
+ * (borrowed from k). */
+typedef struct tpjb_analysis_coeffs tpjb_analysis_coeffs;
+int tpjb_analysis_coeffs_create(const tpjb_case *c, tpjb_bearing *b,
+                                const tpjb_analysis_coeffs_request *rq,
+                                tpjb_analysis_coeffs **out, tpjb_ctx *ctx);
+int tpjb_analysis_coeffs_point(tpjb_analysis_coeffs *k, tpjb_ctx *ctx);
+int tpjb_analysis_coeffs_speed(tpjb_analysis_coeffs *k, int i, tpjb_ctx *ctx);
+const tpjb_io_coeffs *tpjb_analysis_coeffs_doc(const tpjb_analysis_coeffs *k);
+void tpjb_analysis_coeffs_destroy(tpjb_analysis_coeffs **k);
+/* The document of `tpjb coeffs --json` in one call (statuses as
+ * tpjb_analysis_run_document; a speed table row that does not converge
+ * or has no solution is reported and the table goes on). */
+int tpjb_analysis_coeffs_document(const tpjb_analysis_in *in,
+                                  const tpjb_analysis_coeffs_request *rq, char **json,
+                                  tpjb_ctx *ctx);
+/* What `tpjb coeffs -o DIR` writes after the operating point's
+ * tpjb_io_write_results, in this order: the coefficient tables
+ * (tpjb_io_write_coeffs), with plots the plots of the pads' fields and
+ * of the coefficients (from the folder's files), with exports the tables
+ * for rotor codes (TPJB_EXPORT_*, docs/user/export.md). Stops at the
+ * first that fails. */
+int tpjb_analysis_write_coeffs(const char *dir, const tpjb_io_coeffs *doc, int plots,
+                               unsigned exports, tpjb_ctx *ctx);
+
+/* ---- tpjb stability (stability.c) ---------------------------------------
+ * A rigid rotor symmetric about mid-span on two identical bearings, in its
+ * cylindrical modes (coefficients.md D9-D13): each bearing carries m/2. */
+
+/* What `tpjb stability` computes. */
+typedef struct {
+  double rotor_mass;      /* kg; 0: 2 |W| / g_n, a horizontal rotor whose
+                             two bearings each carry the case's load W
+                             (tpjb_analysis_rotor_mass) */
+  const double *freq;     /* whirl frequencies of the reduced-coefficient
+                             table (rad/s, or with ratio[k] a ratio of the
+                             running speed); NULL: the default 0.25, 0.5,
+                             0.75, 1, 1.5, 2 x the running speed */
+  const int *ratio;       /* NULL: none is a ratio */
+  int n_freq;
+  int onset;              /* search the onset speed (D13): 1 yes, 0 no,
+                             -1 the default: for fixed-geometry bearings */
+  double speed_min, speed_max; /* rad/s, the onset search's range; 0, 0:
+                                  tpjb_onset_params' default */
+  int massless_pads;      /* leave the pad inertia out */
+} tpjb_analysis_stability_request;
+void tpjb_analysis_stability_request_default(tpjb_analysis_stability_request *rq);
+
+/* The default rotor mass m = 2 |W| / g_n (kg) of case c: W the load
+ * (operating.load), or for a given journal position the film force
+ * res->load of the solved equilibrium. */
+double tpjb_analysis_rotor_mass(const tpjb_case *c, const tpjb_bearing_result *res);
+
+/* The analysis in two steps (tpjb stability writes the pad fields of the
+ * operating point between them, before the onset search moves the
+ * bearing to other speeds): create on a created bearing b of c (both
+ * borrowed); _point solves the equilibrium, the full coefficients
+ * (tpjb_dyncoef_compute) and the damped eigenvalues with the pads'
+ * degrees of freedom (D10), the reduced-coefficient approach at the
+ * running speed and iterated to the rotor mode's frequency (D11, pads
+ * only), the whirl frequency ratio of the synchronous coefficients (D12)
+ * and the table over the requested frequencies (tilting pads only: a
+ * fixed geometry's coefficients do not depend on the whirl frequency);
+ * _onset the onset search (D13) when asked (a no-op otherwise). _doc:
+ * what was computed (borrowed from s); _note: why the iterated reduced
+ * approach has no answer (NULL when it has one or was not tried). */
+typedef struct tpjb_analysis_stability tpjb_analysis_stability;
+int tpjb_analysis_stability_create(const tpjb_case *c, tpjb_bearing *b,
+                                   const tpjb_analysis_stability_request *rq,
+                                   tpjb_analysis_stability **out, tpjb_ctx *ctx);
+int tpjb_analysis_stability_point(tpjb_analysis_stability *s, tpjb_ctx *ctx);
+int tpjb_analysis_stability_onset(tpjb_analysis_stability *s, tpjb_ctx *ctx);
+const tpjb_io_stability *tpjb_analysis_stability_doc(const tpjb_analysis_stability *s);
+const char *tpjb_analysis_stability_note(const tpjb_analysis_stability *s);
+void tpjb_analysis_stability_destroy(tpjb_analysis_stability **s);
+/* The document of `tpjb stability --json` in one call (both steps);
+ * statuses as tpjb_analysis_run_document (a failed onset search: its
+ * status, with the document). */
+int tpjb_analysis_stability_document(const tpjb_analysis_in *in,
+                                     const tpjb_analysis_stability_request *rq,
+                                     char **json, tpjb_ctx *ctx);
+
+/* ---- tpjb rotor (rotor_analyse.c, documents.c, pipeline.c) -------------- */
+
+/* The analyses of a rotor case as `tpjb rotor` runs them (its analysis:
+ * section; rotor.md): static solution at the first speed, undamped
+ * critical speed map, Campbell diagram with the damped critical speeds,
+ * unbalance response with the API 684 peaks. *d borrows from *run and rc
+ * (both must outlive it); destroy run after use. On failure *run is NULL
+ * and *d empty. */
+typedef struct tpjb_analysis_rotor tpjb_analysis_rotor;
+int tpjb_analysis_rotor_run(const tpjb_io_rotor_case *rc, tpjb_analysis_rotor **run,
+                            tpjb_io_rotor_results *d, tpjb_ctx *ctx);
+void tpjb_analysis_rotor_destroy(tpjb_analysis_rotor **run);
+/* A copy of rotor r with each tpjb bearing support replaced by a table of
+ * its synchronous coefficients (K, C: 2 x 2, N/m and N s/m, at
+ * tpjb_rotor_support_coefficients' frequency -1: the running speed) at
+ * a->coefficient_speeds speeds evenly spaced over the unbalance speeds
+ * (at most TPJB_ROTOR_MAX_TABLE), interpolated between by the table
+ * support (analysis.coefficient_speeds). r's speed is left at the last
+ * table speed. *out: destroy with tpjb_rotor_destroy. */
+int tpjb_analysis_rotor_tabulated(tpjb_rotor *r, const tpjb_io_rotor_analysis *a,
+                                  tpjb_rotor **out, tpjb_ctx *ctx);
+/* The document of `tpjb rotor --json` in one call. */
+int tpjb_analysis_rotor_document(const tpjb_analysis_in *in, char **json, tpjb_ctx *ctx);
+/* What `tpjb rotor -o DIR` writes, in this order: the rotor tables and
+ * summary (tpjb_io_write_rotor), with plots the rotor plots (from the
+ * folder's files). */
+int tpjb_analysis_write_rotor(const char *dir, const tpjb_io_rotor_results *d, int plots,
+                              tpjb_ctx *ctx);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,1 @@
+# tests for unit/sweep: the runner against tpjb sweep
