@@ -55,7 +55,7 @@ void cli_blas_single_thread(void);
 /* Map a library status to an exit code (tpjb_analysis_exit_code). */
 int cli_exit_code(int status);
 
-/* Start writing a results folder (main.c): hold it (tpjb_io_folder_hold;
+/* Start writing a results folder (cli_args.c): hold it (tpjb_io_folder_hold;
  * when another tpjb process is writing it, say so on stderr and wait), then
  * remove the files of an earlier result (tpjb_io_folder_clean). Returns
  * EXIT_OK with *f held (release with tpjb_io_folder_release), or the exit

@@ -1,6 +1,7 @@
 /* The arguments every case command shares (cli.h): [CASE], --set K=V
  * (or --set=K=V), -o DIR and --json, and the messages for a missing value
- * or an unknown option. */
+ * or an unknown option; the exit code of a status and the start of a
+ * results folder, which every command uses (main.c only dispatches). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -115,4 +116,29 @@ extern void openblas_set_num_threads(int n) __attribute__((weak));
 
 void cli_blas_single_thread(void) {
   if (openblas_set_num_threads) openblas_set_num_threads(1);
+}
+
+int cli_exit_code(int status) {
+  return tpjb_analysis_exit_code(status);
+}
+
+int cli_folder_begin(const char *cmd, const char *dir, int clean,
+                     tpjb_io_folder **f, tpjb_ctx *ctx) {
+  char what[64];
+  snprintf(what, sizeof what, "tpjb %s", cmd);
+  int busy = 0;
+  int st = tpjb_io_folder_hold(dir, what, 0, &busy, f, ctx);
+  if (st && busy) {
+    fprintf(stderr, "tpjb %s: %s: waiting for it to finish\n", cmd,
+            tpjb_ctx_message(ctx));
+    tpjb_ctx_clear(ctx);
+    st = tpjb_io_folder_hold(dir, what, 1, NULL, f, ctx);
+  }
+  if (!st && clean) st = tpjb_io_folder_clean(*f, NULL, ctx);
+  if (st) {
+    fprintf(stderr, "tpjb %s: %s\n", cmd, tpjb_ctx_message(ctx));
+    tpjb_io_folder_release(f);
+    return cli_exit_code(st);
+  }
+  return EXIT_OK;
 }

@@ -36,31 +36,6 @@ static void usage(FILE *out) {
           TPJB_VERSION_STRING, TPJB_IO_DEFAULT_CASE);
 }
 
-int cli_exit_code(int status) {
-  return tpjb_analysis_exit_code(status);
-}
-
-int cli_folder_begin(const char *cmd, const char *dir, int clean,
-                     tpjb_io_folder **f, tpjb_ctx *ctx) {
-  char what[64];
-  snprintf(what, sizeof what, "tpjb %s", cmd);
-  int busy = 0;
-  int st = tpjb_io_folder_hold(dir, what, 0, &busy, f, ctx);
-  if (st && busy) {
-    fprintf(stderr, "tpjb %s: %s: waiting for it to finish\n", cmd,
-            tpjb_ctx_message(ctx));
-    tpjb_ctx_clear(ctx);
-    st = tpjb_io_folder_hold(dir, what, 1, NULL, f, ctx);
-  }
-  if (!st && clean) st = tpjb_io_folder_clean(*f, NULL, ctx);
-  if (st) {
-    fprintf(stderr, "tpjb %s: %s\n", cmd, tpjb_ctx_message(ctx));
-    tpjb_io_folder_release(f);
-    return cli_exit_code(st);
-  }
-  return EXIT_OK;
-}
-
 /* The command's exit code, or EXIT_OUTPUT when what it printed on stdout
  * could not be written (a full disk, a closed pipe's reader, /dev/full). */
 static int stdout_checked(int rc) {

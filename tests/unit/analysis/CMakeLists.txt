@@ -1,3 +1,9 @@
 # tests for unit/analysis: the command sequences and documents
 tpjb_test(test_documents SOURCES test_documents.c LABELS unit)
 target_link_libraries(test_documents PRIVATE PkgConfig::JANSSON)
+# the stability driver: defaults, eigenvalues = tpjb stability --json
+tpjb_test(test_stability_driver SOURCES test_stability_driver.c LABELS unit
+          ARGS $<TARGET_FILE:tpjb_cli>)
+target_link_libraries(test_stability_driver PRIVATE PkgConfig::JANSSON)
+# the rotor on tabulated bearing coefficients (unbalance sweep)
+tpjb_test(test_rotor_tabulated SOURCES test_rotor_tabulated.c LABELS unit)
