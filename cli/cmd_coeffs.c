@@ -63,6 +63,19 @@ static int worse(int a, int b) {
   return a > b ? a : b;
 }
 
+/* A speed table row whose status is not 0: its line, and the exit code. */
+typedef struct {
+  int rc;
+} speed_rows;
+
+static void print_row(void *user, int row, double speed, int status, const char *message) {
+  speed_rows *r = user;
+  (void)row;
+  fprintf(stderr, "tpjb coeffs: speed %g Hz: %s: %s\n", speed / (2 * TPJB_PI),
+          tpjb_strerror(status), message);
+  r->rc = worse(r->rc, cli_exit_code(status));
+}
+
 int cmd_coeffs(int argc, char **argv) {
   const char *outdir = NULL, *freq_text = "1x", *speeds_text = NULL, *export_text = NULL;
   int json = 0, rc = EXIT_OK, massless = 0, plots = 0;
@@ -158,16 +171,11 @@ int cmd_coeffs(int argc, char **argv) {
       outdir = NULL;
     }
   }
-  /* speed table, warm-started in the order given */
-  for (int k = 0; k < ns && doc->point.full; k++) {
-    int sk = tpjb_analysis_coeffs_speed(calc, k, ctx);
-    if (sk != 0) {
-      fprintf(stderr, "tpjb coeffs: speed %g Hz: %s: %s\n", speeds[k] / (2 * TPJB_PI),
-              tpjb_strerror(sk), tpjb_ctx_message(ctx));
-      rc = worse(rc, cli_exit_code(sk));
-      if (sk != TPJB_ERR_NOT_CONVERGED && sk != TPJB_ERR_NO_SOLUTION) goto done;
-      tpjb_ctx_clear(ctx);
-    }
+  { /* the speed table, warm-started in the order given */
+    speed_rows sr = {rc};
+    int sk = tpjb_analysis_coeffs_table(calc, print_row, &sr, ctx);
+    rc = sr.rc;
+    if (sk < 0) goto done; /* a row failed otherwise than by not converging */
   }
   if (outdir) {
     int so = tpjb_analysis_write_coeffs(outdir, doc, plots || oo.plots, exports, ctx);

@@ -97,6 +97,18 @@ int tpjb_analysis_coeffs_create(const tpjb_case *c, tpjb_bearing *b,
                                 tpjb_analysis_coeffs **out, tpjb_ctx *ctx);
 int tpjb_analysis_coeffs_point(tpjb_analysis_coeffs *k, tpjb_ctx *ctx);
 int tpjb_analysis_coeffs_speed(tpjb_analysis_coeffs *k, int i, tpjb_ctx *ctx);
+/* The whole speed table in order, as `tpjb coeffs` runs it (after a
+ * _point that gave coefficients; none otherwise): a row whose status is
+ * not 0 is reported through row (may be NULL; row i, its speed in rad/s,
+ * its status and message); one that does not converge or has no solution
+ * (TPJB_ERR_NOT_CONVERGED, TPJB_ERR_NO_SOLUTION) or a warning, and the
+ * table goes on (the next row warm-started from the last equilibrium);
+ * another failure stops it and is returned, with its message in ctx.
+ * Otherwise TPJB_SUCCESS. */
+typedef void (*tpjb_analysis_row_fn)(void *user, int row, double speed, int status,
+                                     const char *message);
+int tpjb_analysis_coeffs_table(tpjb_analysis_coeffs *k, tpjb_analysis_row_fn row, void *user,
+                               tpjb_ctx *ctx);
 const tpjb_io_coeffs *tpjb_analysis_coeffs_doc(const tpjb_analysis_coeffs *k);
 void tpjb_analysis_coeffs_destroy(tpjb_analysis_coeffs **k);
 /* The document of `tpjb coeffs --json` in one call (statuses as

@@ -1,6 +1,7 @@
 /* tpjb io: reading cases (YAML + units), built-in cases, writing results.
- * docs/user/. This layer and the sweep above it (tpjb/sweep.h) are the
- * only ones that open files; this one the only one that parses text.
+ * docs/user/. This layer and the sweep above it (tpjb/sweep.h: its
+ * plan's section, its records) are the only ones that open files or
+ * parse text.
  *
  * Input errors are recorded in the context as TPJB_ERR_INPUT with the
  * message "FILE:LINE:COL: key.path: what was expected, got what";

@@ -123,6 +123,18 @@ int tpjb_analysis_coeffs_speed(tpjb_analysis_coeffs *k, int i, tpjb_ctx *ctx) {
   return st;
 }
 
+int tpjb_analysis_coeffs_table(tpjb_analysis_coeffs *k, tpjb_analysis_row_fn row, void *user,
+                               tpjb_ctx *ctx) {
+  for (int i = 0; i < k->ns && k->doc.point.full; i++) {
+    const int sk = tpjb_analysis_coeffs_speed(k, i, ctx);
+    if (sk == 0) continue;
+    if (row) row(user, i, k->speeds[i], sk, tpjb_ctx_message(ctx));
+    if (sk < 0 && sk != TPJB_ERR_NOT_CONVERGED && sk != TPJB_ERR_NO_SOLUTION) return sk;
+    tpjb_ctx_clear(ctx);
+  }
+  return TPJB_SUCCESS;
+}
+
 const tpjb_io_coeffs *tpjb_analysis_coeffs_doc(const tpjb_analysis_coeffs *k) {
   return &k->doc;
 }
@@ -204,6 +216,28 @@ int tpjb_analysis_run_document(const tpjb_analysis_in *in, const char *dir, char
   return st;
 }
 
+/* The worst status of the coefficients document so far and its message:
+ * a row that failed otherwise than by not converging or having no
+ * solution, else no solution over not converged, else the first. */
+typedef struct {
+  int worst;
+  char *saved;
+  size_t size;
+} table_worst;
+
+static void table_row(void *user, int row, double speed, int sk, const char *message) {
+  table_worst *t = user;
+  (void)row;
+  if (sk >= 0) return;
+  const int fatal = sk != TPJB_ERR_NOT_CONVERGED && sk != TPJB_ERR_NO_SOLUTION;
+  if (fatal || t->worst >= 0 ||
+      (t->worst == TPJB_ERR_NOT_CONVERGED && sk == TPJB_ERR_NO_SOLUTION)) {
+    snprintf(t->saved, t->size, "speed %g Hz: %s: %s", speed / (2 * TPJB_PI),
+             tpjb_strerror(sk), message);
+    t->worst = sk;
+  }
+}
+
 int tpjb_analysis_coeffs_document(const tpjb_analysis_in *in, const tpjb_analysis_coeffs_request *rq,
                             char **json, tpjb_ctx *ctx) {
   *json = NULL;
@@ -224,20 +258,11 @@ int tpjb_analysis_coeffs_document(const tpjb_analysis_in *in, const tpjb_analysi
                w->w[f].message);
       worst = TPJB_ERR_NO_SOLUTION;
     }
-    /* the speed table as tpjb coeffs runs it: a row that does not converge
-     * or has no solution is reported and the table goes on */
-    for (int i = 0; k && st >= 0 && i < rq->n_speeds && worst != TPJB_ERR_NOMEM; i++) {
-      int sk = tpjb_analysis_coeffs_speed(k, i, ctx);
-      if (sk >= 0) continue;
-      const int fatal = sk != TPJB_ERR_NOT_CONVERGED && sk != TPJB_ERR_NO_SOLUTION;
-      if (fatal || worst >= 0 || (worst == TPJB_ERR_NOT_CONVERGED && sk == TPJB_ERR_NO_SOLUTION)) {
-        snprintf(saved, sizeof saved, "speed %g Hz: %s: %s", rq->speeds[i] / (2 * TPJB_PI),
-                 tpjb_strerror(sk), tpjb_ctx_message(ctx));
-        worst = sk;
-      }
-      if (fatal) break;
-      tpjb_ctx_clear(ctx);
-    }
+    /* the speed table as tpjb coeffs runs it: a failed row is reported
+     * with the status it has there */
+    table_worst tw = {worst, saved, sizeof saved};
+    if (st >= 0 && worst != TPJB_ERR_NOMEM) tpjb_analysis_coeffs_table(k, table_row, &tw, ctx);
+    worst = tw.worst;
     /* the document stands unless the operating point failed otherwise
      * than by not converging, or a row failed for another reason */
     if ((st >= 0 || st == TPJB_ERR_NOT_CONVERGED) &&
