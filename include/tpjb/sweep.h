@@ -30,15 +30,15 @@ extern "C" {
 #define TPJB_SWEEP_CHAIN 10
 typedef struct tpjb_sweep tpjb_sweep;
 int tpjb_sweep_create(const char *source, const char *const *sets,
-                         int n_sets, const char *const *specs, int n_specs,
-                         tpjb_ctx *ctx, tpjb_sweep **out);
+                      int n_sets, const char *const *specs, int n_specs,
+                      tpjb_ctx *ctx, tpjb_sweep **out);
 void tpjb_sweep_destroy(tpjb_sweep **s);
 int tpjb_sweep_n_points(const tpjb_sweep *s);
 int tpjb_sweep_n_keys(const tpjb_sweep *s);
 const char *tpjb_sweep_key(const tpjb_sweep *s, int key);
 int tpjb_sweep_n_chains(const tpjb_sweep *s);
 void tpjb_sweep_chain(const tpjb_sweep *s, int chain, int *first,
-                         int *n);
+                      int *n);
 /* 1 when points along a chain differ in an operating value only (the
  * bearing is kept and warm-started with tpjb_bearing_set_operating). */
 int tpjb_sweep_warm(const tpjb_sweep *s);
@@ -47,9 +47,9 @@ const tpjb_io_output *tpjb_sweep_output(const tpjb_sweep *s);
 /* The checked case of point k; u: a unit system of the calling thread
  * (NULL: one is made). "KEY=VALUE, ..." of the point into label. */
 int tpjb_sweep_point_case(const tpjb_sweep *s, int k, tpjb_units *u,
-                             tpjb_case *out, tpjb_ctx *ctx);
+                          tpjb_case *out, tpjb_ctx *ctx);
 void tpjb_sweep_point_label(const tpjb_sweep *s, int k, char *label,
-                               size_t n);
+                            size_t n);
 /* ---- The folder (records.c) -------------------------------------------- */
 
 /* DIR/sweep_plan.json: written, or compared with the one there. The
@@ -60,7 +60,7 @@ void tpjb_sweep_point_label(const tpjb_sweep *s, int k, char *label,
  * holding the folder (f, from tpjb_io_folder_hold: a folder tpjb had not
  * written before is not cleared). */
 int tpjb_sweep_prepare(const tpjb_sweep *s, const tpjb_io_folder *f,
-                          const char *dir, tpjb_ctx *ctx);
+                       const char *dir, tpjb_ctx *ctx);
 /* After prepare: the point records found in DIR and not used (of another
  * plan, or damaged), and whether DIR held another plan (*other = 1). */
 int tpjb_sweep_dropped(const tpjb_sweep *s, int *other);
@@ -68,13 +68,15 @@ int tpjb_sweep_dropped(const tpjb_sweep *s, int *other);
 const char *tpjb_sweep_plan_hash(const tpjb_sweep *s);
 /* 1 when DIR/points/ holds the record of point k of this plan. */
 int tpjb_sweep_point_done(const tpjb_sweep *s, const char *dir, int k);
+/* The count of points of this plan recorded in DIR/points/. */
+int tpjb_sweep_n_done(const tpjb_sweep *s, const char *dir);
 /* Record point k (whole or not at all): its case, the solve's status, the
  * exit code a `tpjb run` of it would give, the message of a failure and
  * the result (NULL when there is none). */
 int tpjb_sweep_record(const tpjb_sweep *s, const char *dir, int k,
-                         const tpjb_case *c, int status, int exit_code,
-                         const char *message, const tpjb_bearing_result *r,
-                         tpjb_ctx *ctx);
+                      const tpjb_case *c, int status, int exit_code,
+                      const char *message, const tpjb_bearing_result *r,
+                      tpjb_ctx *ctx);
 /* ---- The table (table.c) ------------------------------------------------ */
 
 /* The table of every recorded point: DIR/sweep.csv, DIR/sweep.json,
@@ -82,12 +84,9 @@ int tpjb_sweep_record(const tpjb_sweep *s, const char *dir, int k,
  * (plot_formats != 0) the sweep plots; *n_missing points without a
  * record, *n_failed failed points, *worst the largest exit code. */
 int tpjb_sweep_finish(const tpjb_sweep *s, const char *dir,
-                         unsigned plot_formats, int *n_missing, int *n_failed,
-                         int *worst, tpjb_ctx *ctx);
+                      unsigned plot_formats, int *n_missing, int *n_failed,
+                      int *worst, tpjb_ctx *ctx);
 
-
-/* The count of points of this plan recorded in DIR/points/. */
-int tpjb_sweep_n_done(const tpjb_sweep *s, const char *dir);
 
 /* ---- The runner (runner.c) ----------------------------------------------
  * The points of one process's chains (chain q of n_chains is rank

@@ -39,8 +39,8 @@ void tpjb_analysis_coeffs_destroy(tpjb_analysis_coeffs **calc) {
 }
 
 int tpjb_analysis_coeffs_create(const tpjb_case *c, tpjb_bearing *b,
-                               const tpjb_analysis_coeffs_request *rq,
-                               tpjb_analysis_coeffs **out, tpjb_ctx *ctx) {
+                                const tpjb_analysis_coeffs_request *rq,
+                                tpjb_analysis_coeffs **out, tpjb_ctx *ctx) {
   *out = NULL;
   const int nf = rq->n_freq, ns = rq->n_speeds;
   if (nf < 1 || ns < 0)
@@ -239,7 +239,7 @@ static void table_row(void *user, int row, double speed, int sk, const char *mes
 }
 
 int tpjb_analysis_coeffs_document(const tpjb_analysis_in *in, const tpjb_analysis_coeffs_request *rq,
-                            char **json, tpjb_ctx *ctx) {
+                                  char **json, tpjb_ctx *ctx) {
   *json = NULL;
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing *b = NULL;

@@ -365,8 +365,8 @@ static int parse_point(const tpjb_sweep *s, const char *const *extra,
 static void plan_hash(tpjb_sweep *s);
 
 int tpjb_sweep_create(const char *source, const char *const *sets,
-                         int n_sets, const char *const *specs, int n_specs,
-                         tpjb_ctx *ctx, tpjb_sweep **out) {
+                      int n_sets, const char *const *specs, int n_specs,
+                      tpjb_ctx *ctx, tpjb_sweep **out) {
   *out = NULL;
   tpjb_sweep *s = calloc(1, sizeof *s);
   if (!s) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
@@ -488,7 +488,7 @@ const tpjb_io_output *tpjb_sweep_output(const tpjb_sweep *s) {
 }
 
 void tpjb_sweep_chain(const tpjb_sweep *s, int chain, int *first,
-                         int *n) {
+                      int *n) {
   int nl = s->keys[s->n_keys - 1].n;
   int per = (nl + TPJB_SWEEP_CHAIN - 1) / TPJB_SWEEP_CHAIN;
   int run = chain / per, seg = chain % per;
@@ -505,7 +505,7 @@ int tpjb__sweep_value_index(const tpjb_sweep *s, int k, int i) {
 }
 
 int tpjb_sweep_point_case(const tpjb_sweep *s, int k, tpjb_units *u,
-                             tpjb_case *out, tpjb_ctx *ctx) {
+                          tpjb_case *out, tpjb_ctx *ctx) {
   if (k < 0 || k >= s->n_points)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "sweep: no point %d", k);
   char *sets[MAX_SWEEP_KEYS];
@@ -523,7 +523,7 @@ int tpjb_sweep_point_case(const tpjb_sweep *s, int k, tpjb_units *u,
 }
 
 void tpjb_sweep_point_label(const tpjb_sweep *s, int k, char *label,
-                               size_t n) {
+                            size_t n) {
   size_t j = 0;
   label[0] = '\0';
   for (int i = 0; i < s->n_keys && j < n; i++)

@@ -58,7 +58,7 @@ static int record_index(const char *name) {
 }
 
 int tpjb_sweep_prepare(const tpjb_sweep *s, const tpjb_io_folder *f,
-                          const char *dir, tpjb_ctx *ctx) {
+                       const char *dir, tpjb_ctx *ctx) {
   char path[1200], pts[1200];
   struct sweep_state *ss = s->state;
   ss->dropped = ss->other = 0;
@@ -146,9 +146,9 @@ const char *const tpjb__sweep_pad_cols[] = {"tilt_rad", "h_min_m", "p_max_Pa",
 const int tpjb__sweep_n_pad_cols = N_PAD_COLS;
 
 int tpjb_sweep_record(const tpjb_sweep *s, const char *dir, int k,
-                         const tpjb_case *c, int status, int exit_code,
-                         const char *message, const tpjb_bearing_result *r,
-                         tpjb_ctx *ctx) {
+                      const tpjb_case *c, int status, int exit_code,
+                      const char *message, const tpjb_bearing_result *r,
+                      tpjb_ctx *ctx) {
   json_t *o = json_object();
   /* the design warnings (docs/user/output.md "Warnings"); a physically
    * meaningless result is exit 4, as `tpjb run` gives it */

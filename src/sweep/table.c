@@ -33,8 +33,8 @@ static void csv_text(tpjb__sbuf *b, const char *s) {
 }
 
 int tpjb_sweep_finish(const tpjb_sweep *s, const char *dir,
-                         unsigned plot_formats, int *n_missing, int *n_failed,
-                         int *worst, tpjb_ctx *ctx) {
+                      unsigned plot_formats, int *n_missing, int *n_failed,
+                      int *worst, tpjb_ctx *ctx) {
   *n_missing = *n_failed = *worst = 0;
   int npc = s->max_pads * N_PAD_COLS;
   int ncols = N_COLS + npc;

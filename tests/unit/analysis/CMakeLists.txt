@@ -7,3 +7,5 @@ tpjb_test(test_stability_driver SOURCES test_stability_driver.c LABELS unit
 target_link_libraries(test_stability_driver PRIVATE PkgConfig::JANSSON)
 # the rotor on tabulated bearing coefficients (unbalance sweep)
 tpjb_test(test_rotor_tabulated SOURCES test_rotor_tabulated.c LABELS unit)
+# what run writes, in order; the exit code map
+tpjb_test(test_pipeline SOURCES test_pipeline.c LABELS unit)

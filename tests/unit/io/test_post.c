@@ -343,7 +343,7 @@ static void test_plan(tpjb_ctx *ctx) {
                         "count must be", "cannot be swept", "bearing.length"};
   for (int i = 0; i < 6; i++) {
     CHECK_STATUS(tpjb_sweep_create("plain-journal", NULL, 0, bad[i], 1, ctx, &s),
-                 TPJB_ERR_INPUT);
+                                   TPJB_ERR_INPUT);
     CHECK(s == NULL);
     const char *m = tpjb_ctx_message(ctx);
     if (!strstr(m, want[i])) {
@@ -352,7 +352,7 @@ static void test_plan(tpjb_ctx *ctx) {
     }
   }
   CHECK_STATUS(tpjb_sweep_create("plain-journal", NULL, 0, NULL, 0, ctx, &s),
-               TPJB_ERR_INPUT);
+                                 TPJB_ERR_INPUT);
 }
 
 int main(void) {
