@@ -63,6 +63,19 @@ static int worse(int a, int b) {
   return a > b ? a : b;
 }
 
+/* A speed table row whose status is not 0: its line, and the exit code. */
+typedef struct {
+  int rc;
+} speed_rows;
+
+static void print_row(void *user, int row, double speed, int status, const char *message) {
+  speed_rows *r = user;
+  (void)row;
+  fprintf(stderr, "tpjb coeffs: speed %g Hz: %s: %s\n", speed / (2 * TPJB_PI),
+          tpjb_strerror(status), message);
+  r->rc = worse(r->rc, cli_exit_code(status));
+}
+
 int cmd_coeffs(int argc, char **argv) {
   const char *outdir = NULL, *freq_text = "1x", *speeds_text = NULL, *export_text = NULL;
   int json = 0, rc = EXIT_OK, massless = 0, plots = 0;
@@ -119,8 +132,8 @@ int cmd_coeffs(int argc, char **argv) {
   }
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing *b = NULL;
-  tpjb_io_coeffs_calc *calc = NULL;
-  const tpjb_io_coeffs_request rq = {freq, ratio, nf, speeds, ns, massless};
+  tpjb_analysis_coeffs *calc = NULL;
+  const tpjb_analysis_coeffs_request rq = {freq, ratio, nf, speeds, ns, massless};
   tpjb_io_folder *folder = NULL;
   int st = TPJB_SUCCESS;
   if (!c) {
@@ -128,13 +141,13 @@ int cmd_coeffs(int argc, char **argv) {
     goto done;
   }
   if ((rc = cli_case_open(&o, c, &oo, &b, ctx)) != EXIT_OK) goto done;
-  if (tpjb_io_coeffs_calc_create(c, b, &rq, &calc, ctx) < 0) {
+  if (tpjb_analysis_coeffs_create(c, b, &rq, &calc, ctx) < 0) {
     rc = EXIT_INTERNAL;
     goto done;
   }
-  const tpjb_io_coeffs *doc = tpjb_io_coeffs_calc_doc(calc);
+  const tpjb_io_coeffs *doc = tpjb_analysis_coeffs_doc(calc);
   const tpjb_bearing_result *res = doc->point.res;
-  st = tpjb_io_coeffs_calc_point(calc, ctx);
+  st = tpjb_analysis_coeffs_point(calc, ctx);
   if (st == TPJB_ERR_NOT_CONVERGED) {
     fprintf(stderr, "tpjb coeffs: %s: %s (no coefficients)\n", tpjb_strerror(st),
             tpjb_ctx_message(ctx));
@@ -146,7 +159,7 @@ int cmd_coeffs(int argc, char **argv) {
   }
   /* design warnings of the operating point (docs/user/output.md
    * "Warnings"): a physically meaningless result is exit 4 */
-  /* (computed by tpjb_io_coeffs_calc_point into res->warnings) */
+  /* (computed by tpjb_analysis_coeffs_point into res->warnings) */
   tpjb_warnings_print(stderr, "tpjb coeffs: ", &res->warnings);
   if (tpjb_warnings_fatal(&res->warnings) >= 0 && rc == EXIT_OK) rc = EXIT_NO_SOLUTION;
   if (outdir) { /* the pad fields of the case's operating point, before the table */
@@ -158,24 +171,14 @@ int cmd_coeffs(int argc, char **argv) {
       outdir = NULL;
     }
   }
-  /* speed table, warm-started in the order given */
-  for (int k = 0; k < ns && doc->point.full; k++) {
-    int sk = tpjb_io_coeffs_calc_speed(calc, k, ctx);
-    if (sk != 0) {
-      fprintf(stderr, "tpjb coeffs: speed %g Hz: %s: %s\n", speeds[k] / (2 * TPJB_PI),
-              tpjb_strerror(sk), tpjb_ctx_message(ctx));
-      rc = worse(rc, cli_exit_code(sk));
-      if (sk != TPJB_ERR_NOT_CONVERGED && sk != TPJB_ERR_NO_SOLUTION) goto done;
-      tpjb_ctx_clear(ctx);
-    }
+  { /* the speed table, warm-started in the order given */
+    speed_rows sr = {rc};
+    int sk = tpjb_analysis_coeffs_table(calc, print_row, &sr, ctx);
+    rc = sr.rc;
+    if (sk < 0) goto done; /* a row failed otherwise than by not converging */
   }
   if (outdir) {
-    int so = tpjb_io_write_coeffs(outdir, doc, ctx);
-    /* the pictures are drawn from the folder's files (tpjb plot DIR) */
-    if (so >= 0 && (plots || oo.plots)) so = tpjb_io_write_plots(outdir, 0, ctx);
-    if (so >= 0 && (plots || oo.plots) && tpjb_io_is_coeffs_folder(outdir))
-      so = tpjb_io_write_coeffs_plots(outdir, 0, ctx);
-    if (so >= 0 && exports) so = tpjb_io_write_coeffs_export(outdir, doc, exports, ctx);
+    int so = tpjb_analysis_write_coeffs(outdir, doc, plots || oo.plots, exports, ctx);
     if (so < 0) {
       fprintf(stderr, "tpjb coeffs: %s\n", tpjb_ctx_message(ctx));
       rc = worse(rc, cli_exit_code(so));
@@ -191,7 +194,7 @@ int cmd_coeffs(int argc, char **argv) {
     if (outdir) printf("  results written to %s/\n", outdir);
   }
 done:
-  tpjb_io_coeffs_calc_destroy(&calc);
+  tpjb_analysis_coeffs_destroy(&calc);
   tpjb_io_folder_release(&folder);
   tpjb_bearing_destroy(&b);
   free(c);
