@@ -116,6 +116,9 @@ add_subdirectory(src/pad)
 add_subdirectory(src/bearing)
 add_subdirectory(src/dyncoef)
 add_subdirectory(src/rotor)
+add_subdirectory(src/input)
+add_subdirectory(src/output)
+add_subdirectory(src/plot)
 add_subdirectory(src/io)
 
 # libtpjb: the whole library.

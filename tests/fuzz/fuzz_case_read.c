@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/io_impl.h"
+#include "input/input_impl.h"
 #include "tpjb/io.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -3,7 +3,7 @@
  * case reads and passes the library check. Runs in the source folder. */
 #include <stdlib.h>
 
-#include "io/io_impl.h"
+#include "input/input_impl.h"
 #include "test.h"
 
 static char *slurp(const char *path, size_t *len) {

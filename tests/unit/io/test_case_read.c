@@ -4,7 +4,7 @@
  * corpus in tests/fail has many more). */
 #include <stdlib.h>
 
-#include "io/io_impl.h"
+#include "input/input_impl.h"
 #include "test.h"
 
 static tpjb_ctx *C;

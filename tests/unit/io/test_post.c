@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "io/post_impl.h"
+#include "plot/plot_impl.h"
 #include "test.h"
 
 #ifdef TPJB_HAVE_HDF5

@@ -5,7 +5,7 @@
  *   2. "deg" is known (an alias added to UDUNITS-2);
  *   3. degC and degF are offset units: "40 degC" = 313.15 K (never the
  *      expression "40 K @ 6.8" UDUNITS-2 makes of the whole text). */
-#include "io/io_impl.h"
+#include "input/input_impl.h"
 #include "test.h"
 
 static tpjb_units *U;

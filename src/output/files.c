@@ -16,10 +16,54 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "io_impl.h"
-#include "post_impl.h"
+#include "output_impl.h"
 
 /* ---- one file -------------------------------------------------------------- */
+
+int tpjb_io_write_atomic(const char *path, const char *data, size_t size,
+                         tpjb_ctx *ctx) {
+  size_t n = strlen(path);
+  char *tmp = malloc(n + 16);
+  if (!tmp) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
+  snprintf(tmp, n + 16, "%s.tmpXXXXXX", path);
+  int fd = mkstemp(tmp);
+  if (fd < 0) {
+    int e = errno;
+    free(tmp);
+    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot write: %s", path,
+                      strerror(e));
+  }
+  size_t done = 0;
+  while (done < size) {
+    ssize_t w = write(fd, data + done, size - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      int e = errno;
+      close(fd);
+      unlink(tmp);
+      free(tmp);
+      return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot write: %s", path,
+                        strerror(e));
+    }
+    done += (size_t)w;
+  }
+  int st = tpjb__file_commit(fd, tmp, path, ctx);
+  free(tmp);
+  return st;
+}
+
+int tpjb__ensure_dir(const char *dir, tpjb_ctx *ctx) {
+  struct stat sb;
+  if (stat(dir, &sb) == 0) {
+    if (S_ISDIR(sb.st_mode)) return TPJB_SUCCESS;
+    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: exists and is not a folder", dir);
+  }
+  if (mkdir(dir, 0755) != 0 && errno != EEXIST)
+    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot create folder: %s", dir,
+                      strerror(errno));
+  return TPJB_SUCCESS;
+}
+
 
 int tpjb__file_commit(int fd, const char *tmp, const char *path,
                       tpjb_ctx *ctx) {

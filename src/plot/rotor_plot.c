@@ -33,7 +33,6 @@
 #include <unistd.h>
 
 #include "plot_impl.h"
-#include "post_impl.h"
 
 #ifdef TPJB_HAVE_PLPLOT
 #include <plplot.h>

@@ -28,7 +28,7 @@
 
 #include <udunits2.h>
 
-#include "io_impl.h"
+#include "input_impl.h"
 
 struct tpjb_units {
   ut_system *sys;

@@ -8,7 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "post_impl.h"
+#include "output_impl.h"
 
 /* A CSV file of numbers: the header's names (checked against heads[]
  * when given: the first counts[m] of them for one of the n_counts allowed

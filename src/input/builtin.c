@@ -6,7 +6,7 @@
  * description is the file's first line, a comment "# ...". */
 #include <string.h>
 
-#include "io_impl.h"
+#include "input_impl.h"
 
 typedef struct {
   const char *name;

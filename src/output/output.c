@@ -13,42 +13,11 @@
 #include <unistd.h>
 
 #include "tpjb/io.h"
-#include "post_impl.h"
+#include "output_impl.h"
 
 #define RAD2DEG (180.0 / TPJB_PI)
 #define K2C(T) ((T)-273.15)
 
-int tpjb_io_write_atomic(const char *path, const char *data, size_t size,
-                         tpjb_ctx *ctx) {
-  size_t n = strlen(path);
-  char *tmp = malloc(n + 16);
-  if (!tmp) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
-  snprintf(tmp, n + 16, "%s.tmpXXXXXX", path);
-  int fd = mkstemp(tmp);
-  if (fd < 0) {
-    int e = errno;
-    free(tmp);
-    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot write: %s", path,
-                      strerror(e));
-  }
-  size_t done = 0;
-  while (done < size) {
-    ssize_t w = write(fd, data + done, size - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      int e = errno;
-      close(fd);
-      unlink(tmp);
-      free(tmp);
-      return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot write: %s", path,
-                        strerror(e));
-    }
-    done += (size_t)w;
-  }
-  int st = tpjb__file_commit(fd, tmp, path, ctx);
-  free(tmp);
-  return st;
-}
 
 /* A JSON number, or null for a non-finite value (never NaN in an output). */
 static json_t *num(double v) { return isfinite(v) ? json_real(v) : json_null(); }

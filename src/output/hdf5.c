@@ -34,8 +34,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "post_impl.h"
-#include "sweep_impl.h"
+#include "output_impl.h"
+#include "io/sweep_impl.h"
 
 #ifndef TPJB_HAVE_HDF5
 

@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 
 #include "tpjb/io.h"
-#include "post_impl.h"
+#include "output_impl.h"
 
 #define RAD2DEG (180.0 / TPJB_PI)
 #define HZ(w) ((w) / (2.0 * TPJB_PI))

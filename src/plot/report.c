@@ -14,7 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "post_impl.h"
+#include "plot_impl.h"
 
 static void esc(tpjb__sbuf *b, const char *s) {
   for (; s && *s; s++) {

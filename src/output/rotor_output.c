@@ -12,8 +12,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "io_impl.h"
-#include "post_impl.h"
+#include "input/input_impl.h"
+#include "output_impl.h"
 
 #define RPM(w) ((w) * 30.0 / TPJB_PI)
 

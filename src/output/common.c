@@ -1,5 +1,7 @@
-/* tpjb io: small helpers of the post-processing files (text buffer,
- * folders, whole-file reads, JSON lookups). */
+/* tpjb output: small helpers of the writers and of the readers of a
+ * results folder: the growing text buffer, texts written whole or not at
+ * all, JSON numbers and lookups, the film temperature in the order of the
+ * output files. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
@@ -9,8 +11,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "io_impl.h"
-#include "post_impl.h"
+#include "output_impl.h"
 
 void tpjb__sbuf_printf(tpjb__sbuf *b, const char *fmt, ...) {
   if (b->failed) return;
@@ -96,47 +97,7 @@ int tpjb__mtext_write(tpjb__mtext *t, const char *dir, const char *name,
   return st;
 }
 
-int tpjb__ensure_dir(const char *dir, tpjb_ctx *ctx) {
-  struct stat sb;
-  if (stat(dir, &sb) == 0) {
-    if (S_ISDIR(sb.st_mode)) return TPJB_SUCCESS;
-    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: exists and is not a folder", dir);
-  }
-  if (mkdir(dir, 0755) != 0 && errno != EEXIST)
-    return TPJB_ERROR(ctx, TPJB_ERR_IO, "%s: cannot create folder: %s", dir,
-                      strerror(errno));
-  return TPJB_SUCCESS;
-}
 
-int tpjb__read_file(const char *path, char **text, size_t *len,
-                    tpjb_ctx *ctx) {
-  *text = NULL;
-  *len = 0;
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot open: %s", path,
-                      strerror(errno));
-  tpjb__sbuf b = {0};
-  char chunk[65536];
-  size_t got;
-  while ((got = fread(chunk, 1, sizeof chunk, f)) > 0)
-    tpjb__sbuf_append(&b, chunk, got);
-  int err = ferror(f);
-  fclose(f);
-  if (err) {
-    tpjb__sbuf_free(&b);
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot read", path);
-  }
-  if (b.failed) {
-    tpjb__sbuf_free(&b);
-    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "%s: out of memory", path);
-  }
-  if (!b.s) tpjb__sbuf_append(&b, "", 0);
-  if (b.failed) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
-  *text = b.s;
-  *len = b.n;
-  return TPJB_SUCCESS;
-}
 
 json_t *tpjb__json_num(double v) {
   return isfinite(v) ? json_real(v) : json_null();
@@ -177,45 +138,7 @@ const char *tpjb__jstr(const json_t *root, const char *path) {
   return json_is_string(v) ? json_string_value(v) : NULL;
 }
 
-/* The text of a case source: a file, else a built-in case (as
- * tpjb_io_case_read). On failure the reader's own message. */
-int tpjb__case_source(const char *source, char **text, size_t *len,
-                      tpjb_ctx *ctx) {
-  *text = NULL;
-  *len = 0;
-  FILE *f = source ? fopen(source, "rb") : NULL;
-  if (f) {
-    fclose(f);
-    return tpjb__read_file(source, text, len, ctx);
-  }
-  const char *b = source ? tpjb_io_builtin_text(source) : NULL;
-  if (!b) { /* the reader's message (names the built-in cases) */
-    tpjb_case c;
-    int st = tpjb_io_case_read(source, NULL, 0, &c, ctx);
-    return st ? st : TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot open", source);
-  }
-  size_t n = tpjb__builtin_length(source);
-  char *t = malloc(n + 1);
-  if (!t) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
-  memcpy(t, b, n);
-  t[n] = '\0';
-  *text = t;
-  *len = n;
-  return TPJB_SUCCESS;
-}
 
-int tpjb_io_case_read_output(const char *source, const char *const *sets,
-                             int n_sets, tpjb_case *out, tpjb_io_output *oo,
-                             tpjb_ctx *ctx) {
-  char *text;
-  size_t len;
-  int st = tpjb__case_source(source, &text, &len, ctx);
-  if (st) return st;
-  st = tpjb__io_case_parse_output(text, len, source, sets, n_sets, NULL, out,
-                                  oo, ctx);
-  free(text);
-  return st;
-}
 
 int tpjb__film_T_of(const tpjb_bearing *b, int pad, tpjb__film_T *ft) {
   ft->ny = 0;

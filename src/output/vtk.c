@@ -38,7 +38,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "post_impl.h"
+#include "output_impl.h"
 
 #define K2C(T) ((T)-273.15)
 

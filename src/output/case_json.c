@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "post_impl.h"
+#include "output_impl.h"
 
 #define RAD2DEG (180.0 / TPJB_PI)
 #define K2C(T) ((T)-273.15)

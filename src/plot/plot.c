@@ -24,8 +24,7 @@
 #include <unistd.h>
 
 #include "plot_impl.h"
-#include "post_impl.h"
-#include "sweep_impl.h"
+#include "io/sweep_impl.h"
 
 #ifdef TPJB_HAVE_PLPLOT
 #include <plplot.h>

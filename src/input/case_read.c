@@ -1,0 +1,417 @@
+/* tpjb input: the case reader's entry points (docs/user/input.md): the
+ * text checks, the YAML document, the overrides, the top-level table of
+ * sections, the assembly of the pads and tpjb_case_check. */
+#define _POSIX_C_SOURCE 200809L
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <sys/stat.h>
+
+#include "rotor_in.h"
+
+/* ---- the document -----------------------------------------------------------
+ */
+
+static int assemble(rd *r, const item *map, void *dst, const item *vals);
+
+static const key top_keys[] = {
+    {"name", tpjb__read_string, offsetof(case_in, c.name), 0, TPJB_QTY_NONE, 0,
+     sizeof(((tpjb_case *)0)->name), NULL},
+    {"bearing", tpjb__read_variant, 0, REQ, TPJB_QTY_NONE, 0, 0, &tpjb__bearing_variant},
+    {"lubricant", tpjb__read_map, offsetof(case_in, c.lubricant), REQ, TPJB_QTY_NONE,
+     0, 0, &tpjb__lubricant_section},
+    {"operating", tpjb__read_map, 0, REQ, TPJB_QTY_NONE, 0, 0, &tpjb__operating_section},
+    {"model", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__model_section},
+    {"mesh", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__mesh_section},
+    {"solver", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__solver_section},
+    {"tehd", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__tehd_section},
+    {"output", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__output_section},
+    {"limits", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__limits_section},
+    {"sweep", tpjb__read_sweep, 0, 0, TPJB_QTY_NONE, 0, 0, NULL}};
+const section tpjb__top_section = SECTION(top_keys, 0, assemble);
+
+static double wrap_angle(double a) {
+  double w = fmod(a, 2.0 * TPJB_PI);
+  return w < 0.0 ? w + 2.0 * TPJB_PI : w;
+}
+
+static int assemble(rd *r, const item *map, void *dst, const item *vals) {
+  (void)map, (void)vals;
+  case_in *ci = dst;
+  tpjb_case *c = &ci->c;
+  bearing_in *b = &ci->b;
+  tpjb_bearing_params *bp = &c->bearing;
+  if (ci->rot && ci->rot != RO_NESTED && ci->rot->active &&
+      ci->rot->no_bearing)
+    return tpjb__ro_finish(r, ci, map);
+  int dir = c->operating.direction;
+  int fixed = bp->type == TPJB_BEARING_FIXED;
+  double m = !isnan(b->preload) ? b->preload
+             : !isnan(b->Cb)    ? 1.0 - b->Cb / b->Cp
+                                : 0.0;
+  int st;
+  if (b->geometry >= 0) {
+    tpjb_pad_params_default(&bp->pads[0]);
+    bp->pads[0].Cp = b->Cp;
+    bp->pads[0].preload = m;
+    tpjb_fixed_layout lay = {(tpjb_fixed_geometry)b->geometry,
+                             b->lobes,
+                             b->arc,
+                             b->groove_arc,
+                             b->centre,
+                             m,
+                             dir};
+    if ((st = tpjb_bearing_layout_fixed(&lay, bp, r->ctx)) != 0)
+      return tpjb__relocate(r, st);
+  } else if (!b->list) {
+    const pad_in *p = &b->pattern;
+    bp->pads[0] = p->pad;
+    bp->pads[0].Cp = b->Cp;
+    bp->pads[0].preload = m;
+    double first = !isnan(p->first_pivot)
+                       ? p->first_pivot
+                       : p->first_lead + dir * p->offset * p->arc;
+    st = tpjb_bearing_layout_tilting(p->count, p->arc, first, p->offset, dir,
+                                     bp, r->ctx);
+    if (st) return tpjb__relocate(r, st);
+  } else {
+    for (int i = 0; i < b->n_list; i++) {
+      const pad_in *p = &b->pads[i];
+      tpjb_pad_params *q = &bp->pads[i];
+      *q = p->pad;
+      q->arc = p->arc;
+      q->offset = p->offset;
+      q->theta_lead = wrap_angle(
+          !isnan(p->leading_edge) ? p->leading_edge
+                                  : p->pivot_angle - dir * p->offset * p->arc);
+      q->Cp = !isnan(p->Cp) ? p->Cp : b->Cp;
+      if (!isnan(p->preload))
+        q->preload = p->preload;
+      else if (!isnan(p->Cb) || (isnan(b->preload) && !isnan(b->Cb))) {
+        double Cb = !isnan(p->Cb) ? p->Cb : b->Cb;
+        if (!(Cb <= q->Cp)) {
+          char path[64];
+          snprintf(path, sizeof path, "bearing.pads[%d].%s", i + 1,
+                   !isnan(p->Cb) ? "bearing_clearance" : "pad_clearance");
+          item it;
+          tpjb__find_path(r, path, strlen(path), &it);
+          return tpjb__fail_at(r, &it, path,
+                         "the bearing clearance %g m is larger than the pad "
+                         "clearance %g m (negative preload)",
+                         Cb, q->Cp);
+        }
+        q->preload = 1.0 - Cb / q->Cp;
+      } else {
+        q->preload = m;
+      }
+      q->theta_preload =
+          isnan(p->preload_angle) ? NAN : wrap_angle(p->preload_angle);
+      q->tilt_free = 1;
+    }
+    bp->n_pads = b->n_list;
+  }
+  if (b->geometry < 0) bp->periodic = b->periodic; /* plain sets its own */
+  if (fixed)
+    for (int i = 0; i < bp->n_pads; i++) {
+      bp->pads[i].tilt_free = 0;
+      bp->pads[i].pitch_free = 0;
+    }
+  if (c->name[0] == '\0')
+    snprintf(c->name, sizeof c->name, "%s", r->name_default);
+  c->model.energy = (tpjb_energy_form)ci->m.energy;
+  c->model.mixing = (tpjb_mixing_form)ci->m.mixing;
+  c->model.carry_over = ci->m.carry_over;
+  if ((st = tpjb_case_check(c, r->ctx)) != 0) return tpjb__relocate(r, st);
+  if (ci->rot) return tpjb__ro_finish(r, ci, map);
+  return 0;
+}
+
+/* ======================================================================
+ * Entry points
+ * ====================================================================== */
+
+static void stem_of(const char *source, char *buf, size_t size) {
+  const char *base = strrchr(source, '/');
+  base = base ? base + 1 : source;
+  size_t n = strlen(base);
+  if (n > 5 && !strcmp(base + n - 5, ".yaml"))
+    n -= 5;
+  else if (n > 4 && !strcmp(base + n - 4, ".yml"))
+    n -= 4;
+  if (n >= size) n = size - 1;
+  memcpy(buf, base, n);
+  buf[n] = '\0';
+}
+
+/* The first collected YAML error as "FILE:LINE:COL: message". */
+static int syntax_error(rd *r, struct fy_diag *d) {
+  void *it = NULL;
+  struct fy_diag_error *e;
+  while ((e = fy_diag_errors_iterate(d, &it)))
+    if (e->type >= FYET_ERROR)
+      return TPJB_ERROR(r->ctx, TPJB_ERR_INPUT, "%s:%d:%d: %s", r->file,
+                        e->line > 0 ? e->line : 1,
+                        e->column > 0 ? e->column : 1,
+                        e->msg ? e->msg : "YAML syntax error");
+  return TPJB_ERROR(r->ctx, TPJB_ERR_INPUT, "%s:1:1: YAML syntax error",
+                    r->file);
+}
+
+/* "the case is too large": the file's size (-1: unknown, more than the
+ * limit) and the limit. */
+int tpjb__too_large(tpjb_ctx *ctx, const char *file, long long size) {
+  if (size < 0)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s:1:1: the case is too large (more than %u bytes; "
+                      "the limit is %u bytes = %u MiB)",
+                      file, MAX_INPUT_BYTES, MAX_INPUT_BYTES,
+                      MAX_INPUT_BYTES >> 20);
+  return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "%s:1:1: the case is too large (%lld bytes = %.1f MiB; "
+                    "the limit is %u bytes = %u MiB)",
+                    file, size, (double)size / 1048576.0, MAX_INPUT_BYTES,
+                    MAX_INPUT_BYTES >> 20);
+}
+
+/* Size of an open file: -1 when not a regular file. */
+long long tpjb__file_size(FILE *f) {
+  struct stat sb;
+  if (fstat(fileno(f), &sb) != 0 || !S_ISREG(sb.st_mode)) return -1;
+  return (long long)sb.st_size;
+}
+
+int tpjb_io_case_parse(const char *text, size_t len, const char *display_name,
+                       const char *const *sets, int n_sets, tpjb_case *out,
+                       tpjb_ctx *ctx) {
+  return tpjb__io_case_parse_units(text, len, display_name, sets, n_sets, NULL,
+                                   out, ctx);
+}
+
+int tpjb__io_case_parse_units(const char *text, size_t len,
+                              const char *display_name, const char *const *sets,
+                              int n_sets, tpjb_units *units, tpjb_case *out,
+                              tpjb_ctx *ctx) {
+  return tpjb__io_case_parse_output(text, len, display_name, sets, n_sets,
+                                    units, out, NULL, ctx);
+}
+
+int tpjb__io_case_parse_output(const char *text, size_t len,
+                               const char *display_name,
+                               const char *const *sets, int n_sets,
+                               tpjb_units *units, tpjb_case *out,
+                               tpjb_io_output *oo, tpjb_ctx *ctx) {
+  return tpjb__io_case_parse_rotor(text, len, display_name, sets, n_sets,
+                                   units, out, oo, NULL, ctx);
+}
+
+int tpjb__io_case_parse_rotor(const char *text, size_t len,
+                              const char *display_name,
+                              const char *const *sets, int n_sets,
+                              tpjb_units *units, tpjb_case *out,
+                              tpjb_io_output *oo, struct rotor_in *rot,
+                              tpjb_ctx *ctx) {
+  if (!out || (!text && len) || n_sets < 0 || (n_sets && !sets))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "case: invalid arguments");
+  rd r;
+  memset(&r, 0, sizeof r);
+  r.ctx = ctx;
+  r.units = units; /* borrowed when given */
+  r.file = display_name ? display_name : "<input>";
+  r.text = len ? text : "";
+  r.len = len;
+  stem_of(r.file, r.name_default, sizeof r.name_default);
+  if (len > MAX_INPUT_BYTES)
+    return tpjb__too_large(ctx, r.file, (long long)len);
+  /* Text checks before libfyaml sees it: valid UTF-8, no NUL and no tab
+   * (libfyaml 0.7.12 loops on some invalid bytes and crashes on some tab
+   * placements, e.g. "? a:<TAB>:"; YAML indents with spaces anyway). */
+  size_t bad = len ? tpjb__utf8_invalid(text, len) : 0;
+  for (size_t i = 0; i < bad; i++)
+    if (text[i] == '\0' || text[i] == '\t') bad = i;
+  if (bad < len) {
+    int line = 1, col = 1;
+    for (size_t i = 0; i < bad; i++) {
+      if (text[i] == '\n')
+        line++, col = 1;
+      else if (((unsigned char)text[i] & 0xc0) != 0x80)
+        col++;
+    }
+    unsigned char ch = (unsigned char)text[bad];
+    if (ch == '\t')
+      return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                        "%s:%d:%d: tab character (indent and separate with "
+                        "spaces)",
+                        r.file, line, col);
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s:%d:%d: byte 0x%02x is not %s (a case is UTF-8 text)",
+                      r.file, line, col, ch,
+                      ch ? "valid UTF-8" : "allowed in text");
+  }
+
+  struct fy_diag_cfg dc;
+  fy_diag_cfg_default(&dc);
+  dc.fp = NULL;
+  dc.output_fn = NULL;
+  dc.colorize = false;
+  struct fy_diag *diag = fy_diag_create(&dc);
+  if (!diag) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "case: out of memory");
+  fy_diag_set_collect_errors(diag, true);
+  struct fy_parse_cfg pc;
+  memset(&pc, 0, sizeof pc);
+  pc.flags = FYPCF_QUIET;
+  pc.diag = diag;
+  struct fy_parser *fyp = fy_parser_create(&pc);
+  struct fy_document *extra = NULL;
+  case_in *ci = NULL;
+  int st = 0;
+  if (!fyp || fy_parser_set_string(fyp, len ? text : "", len) != 0) {
+    st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "case: out of memory");
+    goto done;
+  }
+  r.fyd = fy_parse_load_document(fyp);
+  if (fy_diag_got_error(diag)) {
+    st = syntax_error(&r, diag);
+    goto done;
+  }
+  struct fy_node *root = r.fyd ? fy_document_root(r.fyd) : NULL;
+  if (!root) {
+    st = TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "%s:1:1: the case is empty (expected a mapping with the "
+                    "sections bearing, lubricant, operating, ...)",
+                    r.file);
+    goto done;
+  }
+  extra = fy_parse_load_document(fyp);
+  if (fy_diag_got_error(diag)) {
+    st = syntax_error(&r, diag);
+    goto done;
+  }
+  if (extra) {
+    int line = 1, col = 1;
+    struct fy_document_state *ds = fy_document_get_document_state(extra);
+    const struct fy_mark *mk = ds ? fy_document_state_start_mark(ds) : NULL;
+    if (mk) line = mk->line + 1, col = mk->column + 1;
+    st = TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "%s:%d:%d: a second YAML document (a case is one "
+                    "document; remove the '---')",
+                    r.file, line, col);
+    goto done;
+  }
+  item top = {root, NULL};
+  if (tpjb__is_alias(root) || fy_node_get_type(root) != FYNT_MAPPING) {
+    st = tpjb__fail_at(&r, &top, NULL,
+                 "expected a mapping with the sections bearing, lubricant, "
+                 "operating, ..., got %s",
+                 tpjb__type_name(root));
+    goto done;
+  }
+  ci = tpjb_calloc(ctx, 1, sizeof *ci);
+  if (!ci) {
+    st = TPJB_ERR_NOMEM;
+    goto done;
+  }
+  for (int i = 0; i < n_sets; i++) {
+    if (!sets[i]) continue;
+    if ((st = tpjb__apply_set(&r, sets[i])) != 0) goto done;
+  }
+  tpjb_case_default(&ci->c);
+  /* The reader's defaults of the optional lubricant keys (documented in
+   * docs/user/input.md), independent of the library's default oil. */
+  tpjb_lubricant_params *lp = &ci->c.lubricant;
+  lp->name[0] = '\0';
+  lp->viscosity.barus = 0.0;
+  lp->viscosity.log_base = 10.0; /* ASTM D341 */
+  lp->viscosity.offset = 0.7;
+  lp->viscosity.temperature_scale = 1.0;
+  lp->viscosity.p_ref = 0.0;
+  lp->viscosity.b_p1 = 0.0;
+  lp->viscosity.b_t2 = 0.0;
+  tpjb__pad_in_init(&ci->b.pattern);
+  ci->b.Cp = ci->b.Cb = ci->b.preload = NAN;
+  ci->b.geometry = -1;
+  ci->b.lobes = 0;
+  ci->b.groove_arc = 0.0;
+  ci->b.arc = NAN;
+  ci->b.centre = NAN;
+  ci->m.energy = 0;
+  ci->m.mixing = 0;
+  ci->m.carry_over = NAN;
+  r.ci = ci;
+  ci->rot = rot;
+  st = tpjb__ro_read_top(&r, &top, ci);
+  if (st == 0) {
+    *out = ci->c;
+    if (oo) *oo = ci->o;
+    tpjb_ctx_clear(ctx);
+  }
+done:
+  if (!units) tpjb_units_destroy(&r.units);
+  if (ci) tpjb_free(ctx, ci);
+  if (r.orig) tpjb_free(ctx, r.orig);
+  if (extra) fy_parse_document_destroy(fyp, extra);
+  if (r.fyd) fy_parse_document_destroy(fyp, r.fyd);
+  if (fyp) fy_parser_destroy(fyp);
+  fy_diag_destroy(diag);
+  return st;
+}
+
+int tpjb_io_case_read(const char *source, const char *const *sets, int n_sets,
+                      tpjb_case *out, tpjb_ctx *ctx) {
+  if (!source || !out)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "case: no source given");
+  FILE *f = fopen(source, "rb");
+  if (!f) {
+    int err = errno;
+    const char *text = tpjb_io_builtin_text(source);
+    if (text)
+      return tpjb_io_case_parse(text, tpjb__builtin_length(source), source,
+                                sets, n_sets, out, ctx);
+    char names[600];
+    size_t j = 0;
+    names[0] = '\0';
+    for (int i = 0; i < tpjb_io_builtin_count() && j < sizeof names; i++)
+      j += (size_t)snprintf(names + j, sizeof names - j, "%s%s", i ? ", " : "",
+                            tpjb_io_builtin_name(i));
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s: cannot open: %s (and no built-in case has this "
+                      "name: %s)",
+                      source, strerror(err), names);
+  }
+  char *buf = NULL;
+  size_t len = 0, cap = 0;
+  int st = 0;
+  for (;;) {
+    if (len == cap) {
+      if (cap > MAX_INPUT_BYTES) break;
+      size_t ncap = cap ? 2 * cap : 8192;
+      char *nb = tpjb_malloc(ctx, ncap + 1);
+      if (!nb) {
+        st = TPJB_ERR_NOMEM;
+        break;
+      }
+      if (len) memcpy(nb, buf, len);
+      tpjb_free(ctx, buf);
+      buf = nb;
+      cap = ncap;
+    }
+    size_t got = fread(buf + len, 1, cap - len, f);
+    len += got;
+    if (got == 0) break;
+  }
+  if (!st && ferror(f))
+    st = TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot read: %s", source,
+                    strerror(errno));
+  if (!st && len > MAX_INPUT_BYTES) {
+    long long size = tpjb__file_size(f);
+    st = tpjb__too_large(ctx, source, size >= (long long)len ? size : -1);
+  }
+  fclose(f);
+  if (!st) st = tpjb_io_case_parse(buf, len, source, sets, n_sets, out, ctx);
+  tpjb_free(ctx, buf);
+  return st;
+}

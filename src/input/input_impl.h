@@ -1,0 +1,74 @@
+/* tpjb input: the reader's declarations for the layers above it (output,
+ * plot, the drivers). Not public. */
+#ifndef TPJB_INPUT_IMPL_H
+#define TPJB_INPUT_IMPL_H
+
+#include <stddef.h>
+
+#include "tpjb/io.h"
+
+/* ---- units.c ------------------------------------------------------------ */
+
+/* Name of a quantity kind in messages ("length") and its SI symbol ("m"). */
+const char *tpjb__units_kind_name(tpjb_quantity kind);
+const char *tpjb__units_si_symbol(tpjb_quantity kind);
+/* "a" or "an" for a word ("an angle"). */
+const char *tpjb__units_article(const char *word);
+
+/* Split "56 mm" into the number and the unit text. Returns 0 and sets *x,
+ * *unit (points into text, trailing blanks excluded) and *unit_len (0 for
+ * a bare number); or TPJB_ERR_INPUT with the reason (no location) when the
+ * text does not start with a finite number. Needs no unit system. */
+int tpjb__units_split(const char *text, double *x, const char **unit,
+                      size_t *unit_len, tpjb_ctx *ctx);
+
+/* Convert "value unit" to an explicit SI unit (e.g. "1/K^2") for values
+ * no tpjb_quantity covers; `what` names the quantity in messages. */
+int tpjb__units_convert_to(tpjb_units *u, const char *text, const char *si_unit,
+                           const char *what, double *si, tpjb_ctx *ctx);
+
+/* ---- case_read.c: the reader -------------------------------------------- */
+
+/* tpjb_io_case_parse with a unit system made by the caller (borrowed; NULL:
+ * one is made on the first value with a unit). Reading the UDUNITS-2
+ * database costs milliseconds: callers that read many cases (the fuzzer,
+ * sweeps) make it once. */
+int tpjb__io_case_parse_units(const char *text, size_t len,
+                              const char *display_name, const char *const *sets,
+                              int n_sets, tpjb_units *units, tpjb_case *out,
+                              tpjb_ctx *ctx);
+
+/* The same, also returning the `output:` section (oo may be NULL). */
+int tpjb__io_case_parse_output(const char *text, size_t len,
+                               const char *display_name,
+                               const char *const *sets, int n_sets,
+                               tpjb_units *units, tpjb_case *out,
+                               tpjb_io_output *oo, tpjb_ctx *ctx);
+
+/* ---- builtin.c ---------------------------------------------------------- */
+
+/* Length of a built-in case's text (0 when unknown). */
+size_t tpjb__builtin_length(const char *name);
+
+/* The same with the rotor scratch of rotor_in.h (rot: NULL for a
+ * plain read; a tpjb_io_rotor_read destination; or the mark of a bearing
+ * case read for a rotor, which may not hold a rotor section). */
+struct rotor_in;
+int tpjb__io_case_parse_rotor(const char *text, size_t len,
+                              const char *display_name,
+                              const char *const *sets, int n_sets,
+                              tpjb_units *units, tpjb_case *out,
+                              tpjb_io_output *oo, struct rotor_in *rot,
+                              tpjb_ctx *ctx);
+
+/* ---- source.c --------------------------------------------------------------- */
+
+/* Read a whole file (malloc'd, NUL-terminated; *len without the NUL).
+ * TPJB_ERR_INPUT naming the file when it cannot be read. */
+int tpjb__read_file(const char *path, char **text, size_t *len,
+                    tpjb_ctx *ctx);
+/* The text of a case source (file or built-in case name; malloc'd). */
+int tpjb__case_source(const char *source, char **text, size_t *len,
+                      tpjb_ctx *ctx);
+
+#endif
