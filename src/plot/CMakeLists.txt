@@ -1,7 +1,10 @@
-# plot: the PLplot figures of a results folder (pads, coefficients,
-# rotor, sweeps) and the HTML report.
-tpjb_module(plot SOURCES plot.c rotor_plot.c report.c DEPS tpjb_output)
+# plot: the PLplot figures of a results folder (pic.c: one picture;
+# plot_pads.c: the pads' fields; plot_table.c: sweep and coefficient
+# curves; rotor_*.c: the rotor's pictures) and the HTML report (report.c).
+tpjb_module(plot SOURCES pic.c plot_pads.c plot_table.c rotor_plot.c report.c
+            DEPS tpjb_output)
 if(PLPLOT_FOUND)
+  target_sources(tpjb_plot PRIVATE rotor_folder.c rotor_draw.c rotor_modes.c)
   target_compile_definitions(tpjb_plot PRIVATE TPJB_HAVE_PLPLOT=1)
   target_link_libraries(tpjb_plot PUBLIC PkgConfig::PLPLOT)
 endif()

@@ -31,6 +31,9 @@ int tpjb__pic_end(tpjb__pic *p, tpjb_ctx *ctx);
 int tpjb__plot_check_drivers(unsigned formats, tpjb_ctx *ctx);
 /* Widen [lo, hi] by frac of its width on each side. */
 void tpjb__plot_pad_range(double *lo, double *hi, double frac);
+/* A legend's line sample from x0 to x1 at height y in colour c (width 2),
+ * leaving width 1 and colour 1 (black). */
+void tpjb__plot_legend_swatch(double x0, double x1, double y, int c);
 
 /* ---- the report's numbers (report.c) -------------------------------------- */
 
@@ -42,7 +45,7 @@ void tpjb__plot_pad_range(double *lo, double *hi, double frac);
  * Returns the snprintf count. */
 int tpjb__report_number(char *buf, size_t n, double x, double res);
 
-/* ---- plots (plot.c) ------------------------------------------------------ */
+/* ---- plots (plot_pads.c) --------------------------------------------------- */
 
 /* Names of the plot files one results folder gets (without the folder and
  * extension), for the report: fills names[] (at most max) and returns the
