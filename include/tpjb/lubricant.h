@@ -104,6 +104,11 @@ typedef struct tpjb_lubricant tpjb_lubricant;
  * "lubricant.viscosity.nu2: must be smaller than nu1 (nu2 = ..., nu1 = ...)".
  * Only the fields of the selected models are checked. */
 int tpjb_lubricant_check(const tpjb_lubricant_params *params, tpjb_ctx *ctx);
+/* The rules of the selected viscosity law alone (part of
+ * tpjb_lubricant_check; the case reader runs it when it has read the
+ * law's keys, to locate the message at the key it names). The one place
+ * where a law's parameter rules are checked (docs/theory/lubricant.md §4). */
+int tpjb_viscosity_check(const tpjb_viscosity_params *v, tpjb_ctx *ctx);
 
 /* The properties at temperature T (K) and p = 0 without creating an
  * object (no allocation; for the case checks): props = {mu (Pa s), rho

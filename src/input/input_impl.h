@@ -3,7 +3,10 @@
 #ifndef TPJB_INPUT_IMPL_H
 #define TPJB_INPUT_IMPL_H
 
+#include <math.h>
 #include <stddef.h>
+
+#include <jansson.h>
 
 #include "tpjb/io.h"
 
@@ -70,5 +73,15 @@ int tpjb__read_file(const char *path, char **text, size_t *len,
 /* The text of a case source (file or built-in case name; malloc'd). */
 int tpjb__case_source(const char *source, char **text, size_t *len,
                       tpjb_ctx *ctx);
+
+/* ---- schema_lubricant.c ------------------------------------------------------ */
+
+/* The viscosity law's parameters for case.json (visc_<law>.c). */
+void tpjb__viscosity_json(const tpjb_viscosity_params *v, json_t *out);
+
+/* A number for an output: NAN/inf become JSON null. */
+static inline json_t *tpjb__json_num(double v) {
+  return isfinite(v) ? json_real(v) : json_null();
+}
 
 #endif

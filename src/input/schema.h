@@ -24,6 +24,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include <jansson.h>
 #include <libfyaml.h>
 
 #include "input_impl.h"
@@ -250,6 +251,34 @@ const item *tpjb__val_of(const section *sec, const item *vals,
 extern const variant_spec tpjb__bearing_variant; /* schema_bearing.c */
 void tpjb__pad_in_init(pad_in *p);
 extern const section tpjb__lubricant_section; /* schema_lubricant.c */
+
+/* A viscosity law as the reader knows it: one visc_<law>.c per value of
+ * TPJB_VISCOSITY_LIST, one line in schema_lubricant.c's registry.
+ *   keys: the law's section: its keys (names, quantity kinds, required and
+ *         alternative keys) and a finish that ends with tpjb__visc_check;
+ *   json: its parameters in case.json's lubricant.viscosity (after
+ *         "model", before "barus_1_Pa"; SI, the unit in the key).
+ * The law's value rules are not in its keys' ranges: they are the law's
+ * own check (src/lubricant/viscosity.c), one message per rule. */
+typedef struct {
+  const section *keys;
+  void (*json)(const tpjb_viscosity_params *v, json_t *out);
+} tpjb__visc_law;
+extern const tpjb__visc_law tpjb__visc_constant;    /* visc_constant.c */
+extern const tpjb__visc_law tpjb__visc_walther;     /* visc_walther.c */
+extern const tpjb__visc_law tpjb__visc_exponential; /* visc_exponential.c */
+extern const tpjb__visc_law tpjb__visc_polynomial;  /* visc_polynomial.c */
+/* The law's rules (tpjb_viscosity_check) on the keys read, the message
+ * located at the key it names. */
+int tpjb__visc_check(rd *r, const tpjb_viscosity_params *v);
+/* A key of a law, with no range of its own (the law checks the value). */
+#define VIS(name, field, kind, fl)                                             \
+  NUM(name, tpjb_viscosity_params, field, kind, -INF, INF, fl)
+#define VIS_TAG                                                                \
+  { "model", tpjb__read_tag, 0, 0, TPJB_QTY_NONE, 0, 0, NULL }
+#define VIS_BARUS                                                              \
+  NUM("barus", tpjb_viscosity_params, barus, TPJB_QTY_INVERSE_PRESSURE, 0,    \
+      INF, 0)
 extern const section tpjb__operating_section; /* schema_operating.c */
 extern const enum_spec tpjb__rotation_enum;
 extern const section tpjb__model_section; /* schema_model.c */

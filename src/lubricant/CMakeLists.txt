@@ -1,1 +1,1 @@
-tpjb_module(lubricant SOURCES lubricant.c viscosity.c density.c DEPS tpjb_core)
+tpjb_module(lubricant SOURCES lubricant.c viscosity.c density.c poly.c DEPS tpjb_core)

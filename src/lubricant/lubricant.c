@@ -55,28 +55,6 @@ void tpjb_lubricant_params_default(tpjb_lubricant_params *p) {
   p->conductivity.T_ref = 313.15;
 }
 
-int tpjb__poly_check(const tpjb_poly *q, const char *key, const char *unit,
-                     tpjb_ctx *ctx) {
-  if (q->n < 1 || q->n > TPJB_POLY_MAX)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s.n: must be in 1..%d (got %d)",
-                      key, TPJB_POLY_MAX, q->n);
-  for (int k = 0; k < q->n; k++)
-    if (!isfinite(q->c[k]))
-      return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                        "%s.c[%d]: must be finite (got %g)", key, k, q->c[k]);
-  if (!(q->c[0] > 0.0))
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                      "%s.c[0]: the value at T_ref must be positive "
-                      "(got %g %s)",
-                      key, q->c[0], unit);
-  if (q->n > 1 && !(isfinite(q->T_ref) && q->T_ref > 0.0))
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                      "%s.T_ref: must be a positive absolute temperature "
-                      "(got %g K)",
-                      key, q->T_ref);
-  return TPJB_SUCCESS;
-}
-
 int tpjb_lubricant_check(const tpjb_lubricant_params *p, tpjb_ctx *ctx) {
   int st;
   if (!p)
@@ -87,12 +65,7 @@ int tpjb_lubricant_check(const tpjb_lubricant_params *p, tpjb_ctx *ctx) {
                       (int)sizeof p->name - 1);
 
   const tpjb_viscosity_params *v = &p->viscosity;
-  const tpjb__viscosity_law *vl = tpjb__viscosity_law_of((int)v->model);
-  if (!vl)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                      "lubricant.viscosity.model: unknown model (got %d)",
-                      (int)v->model);
-  if ((st = vl->check(v, ctx)) != TPJB_SUCCESS) return st;
+  if ((st = tpjb_viscosity_check(v, ctx)) != TPJB_SUCCESS) return st;
   if (!(isfinite(v->barus) && v->barus >= 0.0))
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "lubricant.viscosity.barus: must be non-negative and "

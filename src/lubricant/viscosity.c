@@ -214,6 +214,15 @@ const tpjb__viscosity_law *tpjb__viscosity_law_of(int model) {
   return law->eval ? law : NULL;
 }
 
+int tpjb_viscosity_check(const tpjb_viscosity_params *v, tpjb_ctx *ctx) {
+  const tpjb__viscosity_law *law = tpjb__viscosity_law_of((int)v->model);
+  if (!law)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "lubricant.viscosity.model: unknown model (got %d)",
+                      (int)v->model);
+  return law->check(v, ctx);
+}
+
 const char *tpjb_viscosity_model_name(tpjb_viscosity_model m) {
   const tpjb__viscosity_law *law = tpjb__viscosity_law_of((int)m);
   return law ? law->name : NULL;

@@ -60,33 +60,7 @@ char *tpjb_io_case_json(const tpjb_case *c, tpjb_ctx *ctx) {
   json_object_set_new(lj, "name", json_string(l->name));
   json_t *vj = json_object();
   json_object_set_new(vj, "model", json_string(tpjb_viscosity_model_name(l->viscosity.model)));
-  switch (l->viscosity.model) {
-  case TPJB_VISCOSITY_CONSTANT:
-    json_object_set_new(vj, "mu_Pa_s", num(l->viscosity.mu));
-    break;
-  case TPJB_VISCOSITY_WALTHER:
-    if (l->viscosity.walther_fit) {
-      json_object_set_new(vj, "nu1_m2s", num(l->viscosity.nu1));
-      json_object_set_new(vj, "T1_C", num(K2C(l->viscosity.T1)));
-      json_object_set_new(vj, "nu2_m2s", num(l->viscosity.nu2));
-      json_object_set_new(vj, "T2_C", num(K2C(l->viscosity.T2)));
-    } else {
-      json_object_set_new(vj, "A", num(l->viscosity.A));
-      json_object_set_new(vj, "B", num(l->viscosity.B));
-    }
-    json_object_set_new(vj, "offset_cSt", num(l->viscosity.offset));
-    json_object_set_new(vj, "log_base", num(l->viscosity.log_base));
-    break;
-  case TPJB_VISCOSITY_EXPONENTIAL:
-    json_object_set_new(vj, "mu0_Pa_s", num(l->viscosity.mu0));
-    json_object_set_new(vj, "T0_C", num(K2C(l->viscosity.T0)));
-    json_object_set_new(vj, "beta_1_K", num(l->viscosity.beta));
-    break;
-  default:
-    json_object_set_new(vj, "mu0_Pa_s", num(l->viscosity.mu0));
-    json_object_set_new(vj, "T_ref_C", num(K2C(l->viscosity.T_ref)));
-    break;
-  }
+  tpjb__viscosity_json(&l->viscosity, vj); /* the law's own fields */
   json_object_set_new(vj, "barus_1_Pa", num(l->viscosity.barus));
   json_object_set_new(lj, "viscosity", vj);
   json_t *dj = json_object();

@@ -99,10 +99,6 @@ int tpjb__mtext_write(tpjb__mtext *t, const char *dir, const char *name,
 
 
 
-json_t *tpjb__json_num(double v) {
-  return isfinite(v) ? json_real(v) : json_null();
-}
-
 json_t *tpjb__jget(const json_t *root, const char *path) {
   const json_t *cur = root;
   char seg[64];

@@ -64,9 +64,7 @@ int tpjb__folder_clean(const char *dir, int keep_sweep, int *removed,
 /* 1 when tpjb had written the held folder before (.tpjb.lock, summary.json
  * or sweep_plan.json there): only such a folder is cleared. */
 int tpjb__folder_had_result(const tpjb_io_folder *f);
-/* A number for an output: NAN/inf become the text "null" (JSON) or ""
- * (CSV) via these helpers. */
-json_t *tpjb__json_num(double v);
+/* A number for an output: tpjb__json_num (input_impl.h). */
 /* A warnings list as the summary's "warnings" array (output.c). */
 json_t *tpjb__warnings_json(const tpjb_warnings *w);
 

@@ -623,6 +623,66 @@ static void test_derived(void) {
   CHECK_STATUS(tpjb_case_check(&d, C), TPJB_ERR_INPUT);
 }
 
+/* The viscosity law's rules are checked once, by the law
+ * (tpjb_viscosity_check); the reader only locates its message at the key
+ * it names, in the file or at the --set that gave the value. */
+static void test_law_rules(void) {
+  const char *walther =
+      "bearing:\n"
+      "  journal_radius: 50 mm\n"
+      "  length: 50 mm\n"
+      "  pad_clearance: 100 um\n"
+      "  pads: {count: 4, arc: 70 deg, first_pivot: 45 deg}\n"
+      "lubricant:\n"
+      "  viscosity: {model: walther, nu1: 22 cSt, T1: 40 degC,\n"
+      "              nu2: 30 cSt, T2: 100 degC}\n"
+      "operating: {speed: 50 Hz, load: [0, -1000]}\n";
+  tpjb_case c;
+  /* the law's own message for the parameters as read */
+  tpjb_viscosity_params v;
+  memset(&v, 0, sizeof v);
+  v.model = TPJB_VISCOSITY_WALTHER;
+  v.walther_fit = 1;
+  v.log_base = 10.0, v.offset = 0.7, v.temperature_scale = 1.0;
+  v.nu1 = 22e-6, v.T1 = 313.15, v.nu2 = 30e-6, v.T2 = 373.15;
+  tpjb_ctx_clear(C);
+  CHECK_STATUS(tpjb_viscosity_check(&v, C), TPJB_ERR_INPUT);
+  char law[400];
+  snprintf(law, sizeof law, "%s", tpjb_ctx_message(C));
+  CHECK_STR(law, "lubricant.viscosity.nu2: must be smaller than nu1 "
+                 "(nu2 = 3e-05 m^2/s, nu1 = 2.2e-05 m^2/s)");
+  char want[500];
+  snprintf(want, sizeof want, "t.yaml:8:20: %s", law); /* at nu2's value */
+  parse_fails(walther, NULL, 0, want);
+  /* the same rule through tpjb_lubricant_check: the same words */
+  tpjb_lubricant_params lp;
+  tpjb_lubricant_params_default(&lp);
+  lp.viscosity = v;
+  tpjb_ctx_clear(C);
+  CHECK_STATUS(tpjb_lubricant_check(&lp, C), TPJB_ERR_INPUT);
+  CHECK_STR(tpjb_ctx_message(C), law);
+  /* a value from an override is located at the override */
+  const char *s1[] = {"lubricant.viscosity.T2=30 degC"};
+  parse_fails(walther, s1, 1,
+              "--set lubricant.viscosity.T2=30 degC: lubricant.viscosity.T2: "
+              "must be larger than T1 (T2 = 303.15 K, T1 = 313.15 K)");
+  /* fixed: the case reads */
+  const char *s2[] = {"lubricant.viscosity.nu2=7 cSt"};
+  CHECK_STATUS(parse(walther, s2, 1, &c), TPJB_SUCCESS);
+  CHECK_CLOSE(c.lubricant.viscosity.nu2, 7e-6, 1e-12, 0);
+  /* nu + offset > 1 cSt, the constant law's mu > 0: the laws' words */
+  const char *s3[] = {"lubricant.viscosity.nu2=0.2 cSt"};
+  parse_fails(walther, s3, 1,
+              "--set lubricant.viscosity.nu2=0.2 cSt: lubricant.viscosity.nu2: "
+              "nu + offset must exceed 1 cSt for the Walther law (got 2e-07 "
+              "m^2/s, offset 0.7 cSt)");
+  const char *s4[] = {"lubricant.viscosity={model: constant, mu: -1 mPa s}"};
+  parse_fails(walther, s4, 1,
+              "--set lubricant.viscosity={model: constant, mu: -1 mPa s}: "
+              "lubricant.viscosity.mu: must be positive and finite (got "
+              "-0.001 Pa s)");
+}
+
 int main(void) {
   CHECK_STATUS(tpjb_ctx_create(NULL, &C), TPJB_SUCCESS);
   test_dtu();
@@ -636,6 +696,7 @@ int main(void) {
   test_clearances();
   test_bare_numbers();
   test_derived();
+  test_law_rules();
   tpjb_ctx_destroy(&C);
   return test_report("test_case_read");
 }
