@@ -2,7 +2,7 @@
 # (yaml.c), the --set overrides (set.c), one schema file per section
 # (schema_*.c: keys, ranges and checks in one table), one file per
 # viscosity law (visc_*.c), units (UDUNITS-2), the built-in cases.
-tpjb_module(input SOURCES case_read.c yaml.c set.c source.c units.c builtin.c
+tpjb_module(input SOURCES case_read.c schema_case.c yaml.c set.c source.c units.c builtin.c
             schema_bearing.c schema_lubricant.c schema_operating.c
             schema_model.c schema_tehd.c schema_rotor.c rotor_case.c
             visc_constant.c visc_walther.c visc_exponential.c visc_polynomial.c

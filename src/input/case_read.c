@@ -1,6 +1,7 @@
 /* tpjb input: the case reader's entry points (docs/user/input.md): the
- * text checks, the YAML document, the overrides, the top-level table of
- * sections, the assembly of the pads and tpjb_case_check. */
+ * text checks, the YAML document, the overrides (set.c), the reader's
+ * defaults, then the document read by its top-level table (schema_case.c)
+ * or, with a rotor: section, as a rotor case (rotor_case.c). */
 #define _POSIX_C_SOURCE 200809L
 #include <ctype.h>
 #include <errno.h>
@@ -13,123 +14,6 @@
 #include <sys/stat.h>
 
 #include "rotor_in.h"
-
-/* ---- the document -----------------------------------------------------------
- */
-
-static int assemble(rd *r, const item *map, void *dst, const item *vals);
-
-static const key top_keys[] = {
-    {"name", tpjb__read_string, offsetof(case_in, c.name), 0, TPJB_QTY_NONE, 0,
-     sizeof(((tpjb_case *)0)->name), NULL},
-    {"bearing", tpjb__read_variant, 0, REQ, TPJB_QTY_NONE, 0, 0, &tpjb__bearing_variant},
-    {"lubricant", tpjb__read_map, offsetof(case_in, c.lubricant), REQ, TPJB_QTY_NONE,
-     0, 0, &tpjb__lubricant_section},
-    {"operating", tpjb__read_map, 0, REQ, TPJB_QTY_NONE, 0, 0, &tpjb__operating_section},
-    {"model", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__model_section},
-    {"mesh", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__mesh_section},
-    {"solver", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__solver_section},
-    {"tehd", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__tehd_section},
-    {"output", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__output_section},
-    {"limits", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__limits_section},
-    {"sweep", tpjb__read_sweep, 0, 0, TPJB_QTY_NONE, 0, 0, NULL}};
-const section tpjb__top_section = SECTION(top_keys, 0, assemble);
-
-static double wrap_angle(double a) {
-  double w = fmod(a, 2.0 * TPJB_PI);
-  return w < 0.0 ? w + 2.0 * TPJB_PI : w;
-}
-
-static int assemble(rd *r, const item *map, void *dst, const item *vals) {
-  (void)map, (void)vals;
-  case_in *ci = dst;
-  tpjb_case *c = &ci->c;
-  bearing_in *b = &ci->b;
-  tpjb_bearing_params *bp = &c->bearing;
-  if (ci->rot && ci->rot != RO_NESTED && ci->rot->active &&
-      ci->rot->no_bearing)
-    return tpjb__ro_finish(r, ci, map);
-  int dir = c->operating.direction;
-  int fixed = bp->type == TPJB_BEARING_FIXED;
-  double m = !isnan(b->preload) ? b->preload
-             : !isnan(b->Cb)    ? 1.0 - b->Cb / b->Cp
-                                : 0.0;
-  int st;
-  if (b->geometry >= 0) {
-    tpjb_pad_params_default(&bp->pads[0]);
-    bp->pads[0].Cp = b->Cp;
-    bp->pads[0].preload = m;
-    tpjb_fixed_layout lay = {(tpjb_fixed_geometry)b->geometry,
-                             b->lobes,
-                             b->arc,
-                             b->groove_arc,
-                             b->centre,
-                             m,
-                             dir};
-    if ((st = tpjb_bearing_layout_fixed(&lay, bp, r->ctx)) != 0)
-      return tpjb__relocate(r, st);
-  } else if (!b->list) {
-    const pad_in *p = &b->pattern;
-    bp->pads[0] = p->pad;
-    bp->pads[0].Cp = b->Cp;
-    bp->pads[0].preload = m;
-    double first = !isnan(p->first_pivot)
-                       ? p->first_pivot
-                       : p->first_lead + dir * p->offset * p->arc;
-    st = tpjb_bearing_layout_tilting(p->count, p->arc, first, p->offset, dir,
-                                     bp, r->ctx);
-    if (st) return tpjb__relocate(r, st);
-  } else {
-    for (int i = 0; i < b->n_list; i++) {
-      const pad_in *p = &b->pads[i];
-      tpjb_pad_params *q = &bp->pads[i];
-      *q = p->pad;
-      q->arc = p->arc;
-      q->offset = p->offset;
-      q->theta_lead = wrap_angle(
-          !isnan(p->leading_edge) ? p->leading_edge
-                                  : p->pivot_angle - dir * p->offset * p->arc);
-      q->Cp = !isnan(p->Cp) ? p->Cp : b->Cp;
-      if (!isnan(p->preload))
-        q->preload = p->preload;
-      else if (!isnan(p->Cb) || (isnan(b->preload) && !isnan(b->Cb))) {
-        double Cb = !isnan(p->Cb) ? p->Cb : b->Cb;
-        if (!(Cb <= q->Cp)) {
-          char path[64];
-          snprintf(path, sizeof path, "bearing.pads[%d].%s", i + 1,
-                   !isnan(p->Cb) ? "bearing_clearance" : "pad_clearance");
-          item it;
-          tpjb__find_path(r, path, strlen(path), &it);
-          return tpjb__fail_at(r, &it, path,
-                         "the bearing clearance %g m is larger than the pad "
-                         "clearance %g m (negative preload)",
-                         Cb, q->Cp);
-        }
-        q->preload = 1.0 - Cb / q->Cp;
-      } else {
-        q->preload = m;
-      }
-      q->theta_preload =
-          isnan(p->preload_angle) ? NAN : wrap_angle(p->preload_angle);
-      q->tilt_free = 1;
-    }
-    bp->n_pads = b->n_list;
-  }
-  if (b->geometry < 0) bp->periodic = b->periodic; /* plain sets its own */
-  if (fixed)
-    for (int i = 0; i < bp->n_pads; i++) {
-      bp->pads[i].tilt_free = 0;
-      bp->pads[i].pitch_free = 0;
-    }
-  if (c->name[0] == '\0')
-    snprintf(c->name, sizeof c->name, "%s", r->name_default);
-  c->model.energy = (tpjb_energy_form)ci->m.energy;
-  c->model.mixing = (tpjb_mixing_form)ci->m.mixing;
-  c->model.carry_over = ci->m.carry_over;
-  if ((st = tpjb_case_check(c, r->ctx)) != 0) return tpjb__relocate(r, st);
-  if (ci->rot) return tpjb__ro_finish(r, ci, map);
-  return 0;
-}
 
 /* ======================================================================
  * Entry points
@@ -162,27 +46,11 @@ static int syntax_error(rd *r, struct fy_diag *d) {
                     r->file);
 }
 
-/* "the case is too large": the file's size (-1: unknown, more than the
- * limit) and the limit. */
-int tpjb__too_large(tpjb_ctx *ctx, const char *file, long long size) {
-  if (size < 0)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                      "%s:1:1: the case is too large (more than %u bytes; "
-                      "the limit is %u bytes = %u MiB)",
-                      file, MAX_INPUT_BYTES, MAX_INPUT_BYTES,
-                      MAX_INPUT_BYTES >> 20);
-  return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                    "%s:1:1: the case is too large (%lld bytes = %.1f MiB; "
-                    "the limit is %u bytes = %u MiB)",
-                    file, size, (double)size / 1048576.0, MAX_INPUT_BYTES,
-                    MAX_INPUT_BYTES >> 20);
-}
-
-/* Size of an open file: -1 when not a regular file. */
-long long tpjb__file_size(FILE *f) {
-  struct stat sb;
-  if (fstat(fileno(f), &sb) != 0 || !S_ISREG(sb.st_mode)) return -1;
-  return (long long)sb.st_size;
+/* A bearing case of a rotor case, read by this reader (rd.read_case). */
+static int read_nested(rd *r, const char *text, size_t len, const char *name,
+                       const char *const *sets, int n_sets, tpjb_case *out) {
+  return tpjb__io_case_parse_rotor(text, len, name, sets, n_sets, r->units,
+                                   out, NULL, RO_NESTED, r->ctx);
 }
 
 int tpjb_io_case_parse(const char *text, size_t len, const char *display_name,
@@ -221,6 +89,7 @@ int tpjb__io_case_parse_rotor(const char *text, size_t len,
   memset(&r, 0, sizeof r);
   r.ctx = ctx;
   r.units = units; /* borrowed when given */
+  r.read_case = read_nested;
   r.file = display_name ? display_name : "<input>";
   r.text = len ? text : "";
   r.len = len;
@@ -413,5 +282,100 @@ int tpjb_io_case_read(const char *source, const char *const *sets, int n_sets,
   fclose(f);
   if (!st) st = tpjb_io_case_parse(buf, len, source, sets, n_sets, out, ctx);
   tpjb_free(ctx, buf);
+  return st;
+}
+
+/* ---- rotor cases (rotor_case.c reads the rotor: and analysis: sections) -- */
+
+int tpjb_io_rotor_read(const char *source, const char *const *sets, int n_sets,
+                       tpjb_io_rotor_case *out, tpjb_ctx *ctx) {
+  if (!source || !out)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotor case: no source given");
+  char *text = NULL;
+  size_t len = 0;
+  int err = 0;
+  int st = tpjb__read_case_text(ctx, source, &text, &len);
+  const char *bt = NULL;
+  if (st < 0) return st;
+  if (st > 0) {
+    err = errno;
+    bt = tpjb_io_builtin_text(source);
+    if (!bt) {
+      return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                        "%s: cannot open: %s (and no built-in case has this "
+                        "name)",
+                        source, strerror(err));
+    }
+    len = tpjb__builtin_length(source);
+  }
+  st = tpjb_io_rotor_parse(bt ? bt : text, len, source, sets, n_sets, out, ctx);
+  tpjb_free(ctx, text);
+  return st;
+}
+
+int tpjb_io_rotor_parse(const char *text, size_t len, const char *display_name,
+                        const char *const *sets, int n_sets,
+                        tpjb_io_rotor_case *out, tpjb_ctx *ctx) {
+  if (!text || !display_name || !out)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotor case: no text given");
+  struct rotor_in *ri = tpjb_calloc(ctx, 1, sizeof *ri);
+  tpjb_case *c = tpjb_malloc(ctx, sizeof *c);
+  if (!ri || !c) {
+    tpjb_free(ctx, ri);
+    tpjb_free(ctx, c);
+    return TPJB_ERR_NOMEM;
+  }
+  ri->out = out;
+  int st = tpjb__io_case_parse_rotor(text, len, display_name, sets, n_sets,
+                                     NULL, c, &out->output, ri, ctx);
+  if (st == 0 && !ri->active)
+    st = TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "%s:1:1: not a rotor case (it has no rotor section; run "
+                    "it with tpjb run)",
+                    display_name);
+  tpjb_free(ctx, ri);
+  tpjb_free(ctx, c);
+  return st;
+}
+
+/* ---- a case source and its output: section (the post-processing) ---------- */
+
+/* The text of a case source: a file, else a built-in case (as
+ * tpjb_io_case_read). On failure the reader's own message. */
+int tpjb__case_source(const char *source, char **text, size_t *len,
+                      tpjb_ctx *ctx) {
+  *text = NULL;
+  *len = 0;
+  FILE *f = source ? fopen(source, "rb") : NULL;
+  if (f) {
+    fclose(f);
+    return tpjb__read_file(source, text, len, ctx);
+  }
+  const char *b = source ? tpjb_io_builtin_text(source) : NULL;
+  if (!b) { /* the reader's message (names the built-in cases) */
+    tpjb_case c;
+    int st = tpjb_io_case_read(source, NULL, 0, &c, ctx);
+    return st ? st : TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot open", source);
+  }
+  size_t n = tpjb__builtin_length(source);
+  char *t = malloc(n + 1);
+  if (!t) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
+  memcpy(t, b, n);
+  t[n] = '\0';
+  *text = t;
+  *len = n;
+  return TPJB_SUCCESS;
+}
+
+int tpjb_io_case_read_output(const char *source, const char *const *sets,
+                             int n_sets, tpjb_case *out, tpjb_io_output *oo,
+                             tpjb_ctx *ctx) {
+  char *text;
+  size_t len;
+  int st = tpjb__case_source(source, &text, &len, ctx);
+  if (st) return st;
+  st = tpjb__io_case_parse_output(text, len, source, sets, n_sets, NULL, out,
+                                  oo, ctx);
+  free(text);
   return st;
 }

@@ -64,7 +64,7 @@ int tpjb__io_case_parse_rotor(const char *text, size_t len,
                               tpjb_io_output *oo, struct rotor_in *rot,
                               tpjb_ctx *ctx);
 
-/* ---- source.c --------------------------------------------------------------- */
+/* ---- source.c, case_read.c ------------------------------------------------ */
 
 /* Read a whole file (malloc'd, NUL-terminated; *len without the NUL).
  * TPJB_ERR_INPUT naming the file when it cannot be read. */

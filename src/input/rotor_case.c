@@ -18,9 +18,6 @@
 
 #include "rotor_in.h"
 
-/* The mark of a bearing case read for a rotor (RO_NESTED, schema.h). */
-const int tpjb__rotor_nested_tag = 0;
-
 static void ro_defaults(struct rotor_in *ri) {
   tpjb_io_rotor_case *out = ri->out;
   memset(ri, 0, sizeof *ri);
@@ -36,34 +33,6 @@ static void ro_defaults(struct rotor_in *ri) {
   ri->map_modes = 4;
 }
 
-static int ro_read_text(tpjb_ctx *ctx, const char *path, char **buf,
-                        size_t *len) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return 1; /* no such file (not an error code) */
-  size_t cap = 8192, n = 0;
-  char *b = tpjb_malloc(ctx, cap + 1);
-  while (b) {
-    size_t got = fread(b + n, 1, cap - n, f);
-    n += got;
-    if (n < cap || n > MAX_INPUT_BYTES) break;
-    char *nb = tpjb_malloc(ctx, 2 * cap + 1);
-    if (nb) memcpy(nb, b, n);
-    tpjb_free(ctx, b);
-    b = nb;
-    cap *= 2;
-  }
-  long long size = n > MAX_INPUT_BYTES ? tpjb__file_size(f) : 0;
-  fclose(f);
-  if (!b) return TPJB_ERR_NOMEM;
-  if (n > MAX_INPUT_BYTES) {
-    tpjb_free(ctx, b);
-    return tpjb__too_large(ctx, path, size >= (long long)n ? size : -1);
-  }
-  b[n] = '\0';
-  *buf = b;
-  *len = n;
-  return 0;
-}
 
 /* A bearing case of rotor.bearings[i] (the item of its `case` value). */
 static int ro_load_case(rd *r, const item *it, const ro_bearing_in *b,
@@ -73,12 +42,12 @@ static int ro_load_case(rd *r, const item *it, const ro_bearing_in *b,
   size_t len = 0;
   const char *src = b->case_src;
   snprintf(path, sizeof path, "%s", src);
-  int st = ro_read_text(r->ctx, path, &text, &len);
+  int st = tpjb__read_case_text(r->ctx, path, &text, &len);
   if (st > 0 && src[0] != '/') {
     const char *slash = strrchr(r->file, '/');
     if (slash) {
       snprintf(path, sizeof path, "%.*s/%s", (int)(slash - r->file), r->file, src);
-      st = ro_read_text(r->ctx, path, &text, &len);
+      st = tpjb__read_case_text(r->ctx, path, &text, &len);
     }
   }
   if (st < 0) return st; /* out of memory, or too large */
@@ -91,12 +60,10 @@ static int ro_load_case(rd *r, const item *it, const ro_bearing_in *b,
       return FAIL(r, it, "cannot open '%s' (not a file, nor relative to the "
                          "rotor case, nor a built-in case)",
                   src);
-    st = tpjb__io_case_parse_rotor(bt, tpjb__builtin_length(src), src, sets,
-                                   b->n_set, r->units, out, NULL, RO_NESTED,
-                                   r->ctx);
+    st = r->read_case(r, bt, tpjb__builtin_length(src), src, sets, b->n_set,
+                      out);
   } else {
-    st = tpjb__io_case_parse_rotor(text, len, shown, sets, b->n_set, r->units,
-                                   out, NULL, RO_NESTED, r->ctx);
+    st = r->read_case(r, text, len, shown, sets, b->n_set, out);
     tpjb_free(r->ctx, text);
   }
   if (st == TPJB_ERR_INPUT) {
@@ -418,6 +385,8 @@ int tpjb__ro_read_top(rd *r, const item *top, case_in *ci) {
   ci->rot->active = 1;
   ci->rot->no_bearing = no_bearing;
   int st = tpjb__read_section(r, top, &sec, ci);
+  /* the rotor after the whole document (and its bearing case) was read */
+  if (st == 0) st = tpjb__ro_finish(r, ci, top);
   if (scratch) {
     ci->rot = NULL;
     tpjb_free(r->ctx, scratch);
@@ -426,54 +395,5 @@ int tpjb__ro_read_top(rd *r, const item *top, case_in *ci) {
   return st;
 }
 
-int tpjb_io_rotor_read(const char *source, const char *const *sets, int n_sets,
-                       tpjb_io_rotor_case *out, tpjb_ctx *ctx) {
-  if (!source || !out)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotor case: no source given");
-  char *text = NULL;
-  size_t len = 0;
-  int err = 0;
-  int st = ro_read_text(ctx, source, &text, &len);
-  const char *bt = NULL;
-  if (st < 0) return st;
-  if (st > 0) {
-    err = errno;
-    bt = tpjb_io_builtin_text(source);
-    if (!bt) {
-      return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                        "%s: cannot open: %s (and no built-in case has this "
-                        "name)",
-                        source, strerror(err));
-    }
-    len = tpjb__builtin_length(source);
-  }
-  st = tpjb_io_rotor_parse(bt ? bt : text, len, source, sets, n_sets, out, ctx);
-  tpjb_free(ctx, text);
-  return st;
-}
 
-int tpjb_io_rotor_parse(const char *text, size_t len, const char *display_name,
-                        const char *const *sets, int n_sets,
-                        tpjb_io_rotor_case *out, tpjb_ctx *ctx) {
-  if (!text || !display_name || !out)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotor case: no text given");
-  struct rotor_in *ri = tpjb_calloc(ctx, 1, sizeof *ri);
-  tpjb_case *c = tpjb_malloc(ctx, sizeof *c);
-  if (!ri || !c) {
-    tpjb_free(ctx, ri);
-    tpjb_free(ctx, c);
-    return TPJB_ERR_NOMEM;
-  }
-  ri->out = out;
-  int st = tpjb__io_case_parse_rotor(text, len, display_name, sets, n_sets,
-                                     NULL, c, &out->output, ri, ctx);
-  if (st == 0 && !ri->active)
-    st = TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                    "%s:1:1: not a rotor case (it has no rotor section; run "
-                    "it with tpjb run)",
-                    display_name);
-  tpjb_free(ctx, ri);
-  tpjb_free(ctx, c);
-  return st;
-}
 

@@ -95,7 +95,7 @@ typedef struct {
   const char *text; /* the KEY=VALUE argument */
 } origin;
 
-typedef struct {
+typedef struct rd {
   tpjb_ctx *ctx;
   const char *file; /* display name */
   const char *text; /* the input */
@@ -108,6 +108,12 @@ typedef struct {
   size_t plen;
   case_in *ci;
   char name_default[128];
+  /* Read a bearing case of a rotor case (rotor.bearings[i].case) with the
+   * reader reading this document (case_read.c sets it; the rotor's files
+   * call back through it, not into the reader's file). */
+  int (*read_case)(struct rd *r, const char *text, size_t len,
+                   const char *name, const char *const *sets, int n_sets,
+                   tpjb_case *out);
 } rd;
 
 /* ======================================================================
@@ -270,7 +276,9 @@ extern const tpjb__visc_law tpjb__visc_exponential; /* visc_exponential.c */
 extern const tpjb__visc_law tpjb__visc_polynomial;  /* visc_polynomial.c */
 /* The law's rules (tpjb_viscosity_check) on the keys read, the message
  * located at the key it names. */
-int tpjb__visc_check(rd *r, const tpjb_viscosity_params *v);
+static inline int tpjb__visc_check(rd *r, const tpjb_viscosity_params *v) {
+  return tpjb__relocate(r, tpjb_viscosity_check(v, r->ctx));
+}
 /* A key of a law, with no range of its own (the law checks the value). */
 #define VIS(name, field, kind, fl)                                             \
   NUM(name, tpjb_viscosity_params, field, kind, -INF, INF, fl)
@@ -288,15 +296,20 @@ extern const section tpjb__limits_section;
 extern const section tpjb__output_section;
 int tpjb__read_sweep(rd *r, const item *it, const key *k, void *dst);
 extern const section tpjb__tehd_section; /* schema_tehd.c */
-extern const section tpjb__top_section;  /* case_read.c: the document */
+extern const section tpjb__top_section;  /* schema_case.c: the document */
 
 /* --set KEY=VALUE grafted into the document (set.c). */
 int tpjb__apply_set(rd *r, const char *text);
 
-/* case_read.c: "the case is too large" (size -1: unknown) and the size of
+/* source.c: "the case is too large" (size -1: unknown) and the size of
  * an open regular file (-1 otherwise); the rotor's bearing cases use them. */
 int tpjb__too_large(tpjb_ctx *ctx, const char *file, long long size);
 long long tpjb__file_size(FILE *f);
+/* A case file's text (malloc'd through ctx, NUL-terminated): 0; 1 when
+ * there is no such file (not an error code); TPJB_ERR_NOMEM; or the case
+ * is too large (TPJB_ERR_INPUT). */
+int tpjb__read_case_text(tpjb_ctx *ctx, const char *path, char **buf,
+                         size_t *len);
 
 /* Rotor cases (schema_rotor.c: the rotor: and analysis: sections;
  * rotor_case.c: the rotor case assembled, its bearing cases read). */

@@ -32,10 +32,6 @@ static const char *const visc_names[] = {
 #undef TPJB_X_NAME
 };
 
-int tpjb__visc_check(rd *r, const tpjb_viscosity_params *v) {
-  return tpjb__relocate(r, tpjb_viscosity_check(v, r->ctx));
-}
-
 /* lubricant.viscosity: a mapping whose `model` picks the law's keys. */
 static int read_viscosity(rd *r, const item *it, const key *k, void *dst) {
   const section *secs[TPJB_VISCOSITY_COUNT];

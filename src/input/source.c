@@ -1,12 +1,14 @@
-/* tpjb input: the text of a case source (a file, else a built-in case)
- * and whole files read for the readers of a results folder. */
+/* tpjb input: whole files read (case files, with the size limit of a
+ * case; the files of a results folder for its readers). */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "input_impl.h"
+#include <sys/stat.h>
+
+#include "schema.h"
 
 int tpjb__read_file(const char *path, char **text, size_t *len,
                     tpjb_ctx *ctx) {
@@ -55,42 +57,58 @@ int tpjb__read_file(const char *path, char **text, size_t *len,
   return TPJB_SUCCESS;
 }
 
-/* The text of a case source: a file, else a built-in case (as
- * tpjb_io_case_read). On failure the reader's own message. */
-int tpjb__case_source(const char *source, char **text, size_t *len,
-                      tpjb_ctx *ctx) {
-  *text = NULL;
-  *len = 0;
-  FILE *f = source ? fopen(source, "rb") : NULL;
-  if (f) {
-    fclose(f);
-    return tpjb__read_file(source, text, len, ctx);
-  }
-  const char *b = source ? tpjb_io_builtin_text(source) : NULL;
-  if (!b) { /* the reader's message (names the built-in cases) */
-    tpjb_case c;
-    int st = tpjb_io_case_read(source, NULL, 0, &c, ctx);
-    return st ? st : TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot open", source);
-  }
-  size_t n = tpjb__builtin_length(source);
-  char *t = malloc(n + 1);
-  if (!t) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
-  memcpy(t, b, n);
-  t[n] = '\0';
-  *text = t;
-  *len = n;
-  return TPJB_SUCCESS;
+
+
+/* "the case is too large": the file's size (-1: unknown, more than the
+ * limit) and the limit. */
+int tpjb__too_large(tpjb_ctx *ctx, const char *file, long long size) {
+  if (size < 0)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s:1:1: the case is too large (more than %u bytes; "
+                      "the limit is %u bytes = %u MiB)",
+                      file, MAX_INPUT_BYTES, MAX_INPUT_BYTES,
+                      MAX_INPUT_BYTES >> 20);
+  return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "%s:1:1: the case is too large (%lld bytes = %.1f MiB; "
+                    "the limit is %u bytes = %u MiB)",
+                    file, size, (double)size / 1048576.0, MAX_INPUT_BYTES,
+                    MAX_INPUT_BYTES >> 20);
 }
 
-int tpjb_io_case_read_output(const char *source, const char *const *sets,
-                             int n_sets, tpjb_case *out, tpjb_io_output *oo,
-                             tpjb_ctx *ctx) {
-  char *text;
-  size_t len;
-  int st = tpjb__case_source(source, &text, &len, ctx);
-  if (st) return st;
-  st = tpjb__io_case_parse_output(text, len, source, sets, n_sets, NULL, out,
-                                  oo, ctx);
-  free(text);
-  return st;
+/* Size of an open file: -1 when not a regular file. */
+long long tpjb__file_size(FILE *f) {
+  struct stat sb;
+  if (fstat(fileno(f), &sb) != 0 || !S_ISREG(sb.st_mode)) return -1;
+  return (long long)sb.st_size;
+}
+
+/* A case file's text (malloc'd through ctx, NUL-terminated): 0; 1 when
+ * there is no such file (not an error code); TPJB_ERR_NOMEM; too large. */
+int tpjb__read_case_text(tpjb_ctx *ctx, const char *path, char **buf,
+                         size_t *len) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return 1; /* no such file (not an error code) */
+  size_t cap = 8192, n = 0;
+  char *b = tpjb_malloc(ctx, cap + 1);
+  while (b) {
+    size_t got = fread(b + n, 1, cap - n, f);
+    n += got;
+    if (n < cap || n > MAX_INPUT_BYTES) break;
+    char *nb = tpjb_malloc(ctx, 2 * cap + 1);
+    if (nb) memcpy(nb, b, n);
+    tpjb_free(ctx, b);
+    b = nb;
+    cap *= 2;
+  }
+  long long size = n > MAX_INPUT_BYTES ? tpjb__file_size(f) : 0;
+  fclose(f);
+  if (!b) return TPJB_ERR_NOMEM;
+  if (n > MAX_INPUT_BYTES) {
+    tpjb_free(ctx, b);
+    return tpjb__too_large(ctx, path, size >= (long long)n ? size : -1);
+  }
+  b[n] = '\0';
+  *buf = b;
+  *len = n;
+  return 0;
 }
