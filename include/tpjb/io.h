@@ -1,5 +1,9 @@
 /* tpjb io: reading cases (YAML + units), built-in cases, writing results.
- * docs/user/. This is the only layer that opens files or parses text.
+ * docs/user/. The umbrella header of the layers that open files or parse
+ * text (docs/dev/code.md "Layers"): src/input (case reading, units,
+ * built-in cases), src/output (the writers, the results folder), src/plot
+ * (figures, report) and src/io (documents, rotor analyses, sweeps); each
+ * section below names the folder that implements it.
  *
  * Input errors are recorded in the context as TPJB_ERR_INPUT with the
  * message "FILE:LINE:COL: key.path: what was expected, got what";
@@ -17,6 +21,8 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* ---- Input (src/input) --------------------------------------------------- */
 
 /* Read a case. `source` is a file path or the name of a built-in case
  * (tried first when no file of that name exists). `sets` are n_sets
@@ -72,7 +78,7 @@ void tpjb_units_destroy(tpjb_units **u);
 int tpjb_units_convert(tpjb_units *u, const char *text, tpjb_quantity kind,
                        double *si, tpjb_ctx *ctx);
 
-/* ---- Output ------------------------------------------------------------ */
+/* ---- Output (src/output) ------------------------------------------------ */
 
 /* Write `size` bytes to `path` whole or not at all (temporary name in the
  * same folder, fsync, rename). */
@@ -114,7 +120,7 @@ int tpjb_io_write_results(const char *dir, const tpjb_case *c,
                           const tpjb_bearing *b, const tpjb_bearing_result *r,
                           tpjb_ctx *ctx);
 
-/* ---- Dynamic coefficients and stability (output_coeffs.c) -------------- */
+/* ---- Dynamic coefficients and stability (src/output/output_coeffs.c) --- */
 
 /* One operating point of `tpjb coeffs`: the equilibrium, the full matrices
  * and the reduced coefficients at n_red whirl frequencies (all borrowed). */
@@ -201,7 +207,7 @@ void tpjb_io_stability_print(FILE *out, const tpjb_io_stability *d);
 int tpjb_io_write_stability(const char *dir, const tpjb_io_stability *d,
                             tpjb_ctx *ctx);
 
-/* ---- What engineers look at: plots, VTK, report, HDF5 (issue 6) --------
+/* ---- What engineers look at: plots, VTK, report, HDF5 (src/plot, src/output)
  * docs/user/output.md describes every file. */
 
 /* Output options of a case (`output:` section; --plots etc. override). */
@@ -306,7 +312,7 @@ int tpjb_io_sweep_finish(const tpjb_io_sweep *s, const char *dir,
                          unsigned plot_formats, int *n_missing, int *n_failed,
                          int *worst, tpjb_ctx *ctx);
 
-/* ---- Rotor cases (rotor_schema.inc, rotor_output.c; issue 7) ----------
+/* ---- Rotor cases (src/input/schema_rotor.c, src/output/rotor_output.c) -
  * A case with a `rotor:` section (and optionally `analysis:`); its
  * bearings are tpjb bearing cases (rotor.bearings[i].case), constant
  * coefficients, tables or rigid. docs/user/input.md "Rotor cases". */

@@ -74,7 +74,7 @@ typedef struct {
   bearing_in b;
   model_in m;
   tpjb_io_output o; /* output: section (issue 6) */
-  struct rotor_in *rot; /* rotor: section (rotor_schema.inc, issue 7) */
+  struct rotor_in *rot; /* rotor: section (schema_rotor.c, rotor_in.h, issue 7) */
 } case_in;
 
 /* ======================================================================

@@ -1,4 +1,4 @@
-/* Built-in cases (src/io/builtin.c): the embedded text is the file
+/* Built-in cases (src/input/builtin.c): the embedded text is the file
  * cases/NAME.yaml byte for byte, every case has a description, and every
  * case reads and passes the library check. Runs in the source folder. */
 #include <stdlib.h>

@@ -1,4 +1,4 @@
-/* The case reader (src/io/case_read.c): the built-in cases give the SI
+/* The case reader (src/input/, case_read.c and the schema files): the built-in cases give the SI
  * values of their YAML; --set overrides; a list of pads; fixed-geometry
  * layouts through the reader; exact messages for a few errors (the
  * corpus in tests/fail has many more). */

@@ -1,5 +1,5 @@
-/* Post-processing and sweeps (src/io: results_read.c, case_json.c, vtk.c,
- * hdf5.c, sweep.c): a results folder read back equals the solved fields;
+/* Post-processing and sweeps (src/output: results_read.c, case_json.c, vtk.c,
+ * hdf5.c; src/io: sweep.c): a results folder read back equals the solved fields;
  * results.h5 holds the same fields; a sweep plan is the product of its
  * keys with ranges in the given unit, its chains cover every point once,
  * and bad specs are TPJB_ERR_INPUT naming the key. Runs in the source

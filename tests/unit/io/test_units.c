@@ -1,4 +1,4 @@
-/* Unit conversion (src/io/units.c): SI values of the units engineers type
+/* Unit conversion (src/input/units.c): SI values of the units engineers type
  * and the three UDUNITS-2 traps (docs/user/input.md):
  *   1. Hz and rps are revolutions per second for a rotational speed
  *      ("11 Hz" = 69.115 rad/s, not 11), rpm revolutions per minute;
