@@ -49,8 +49,8 @@ static int syntax_error(rd *r, struct fy_diag *d) {
 /* A bearing case of a rotor case, read by this reader (rd.read_case). */
 static int read_nested(rd *r, const char *text, size_t len, const char *name,
                        const char *const *sets, int n_sets, tpjb_case *out) {
-  return tpjb__io_case_parse_rotor(text, len, name, sets, n_sets, r->units,
-                                   out, NULL, RO_NESTED, r->ctx);
+  return tpjb__io_case_parse_rotor(text, len, name, sets, n_sets, r->units, out,
+                                   NULL, RO_NESTED, r->ctx);
 }
 
 int tpjb_io_case_parse(const char *text, size_t len, const char *display_name,
@@ -73,14 +73,13 @@ int tpjb__io_case_parse_output(const char *text, size_t len,
                                const char *const *sets, int n_sets,
                                tpjb_units *units, tpjb_case *out,
                                tpjb_io_output *oo, tpjb_ctx *ctx) {
-  return tpjb__io_case_parse_rotor(text, len, display_name, sets, n_sets,
-                                   units, out, oo, NULL, ctx);
+  return tpjb__io_case_parse_rotor(text, len, display_name, sets, n_sets, units,
+                                   out, oo, NULL, ctx);
 }
 
 int tpjb__io_case_parse_rotor(const char *text, size_t len,
-                              const char *display_name,
-                              const char *const *sets, int n_sets,
-                              tpjb_units *units, tpjb_case *out,
+                              const char *display_name, const char *const *sets,
+                              int n_sets, tpjb_units *units, tpjb_case *out,
                               tpjb_io_output *oo, struct rotor_in *rot,
                               tpjb_ctx *ctx) {
   if (!out || (!text && len) || n_sets < 0 || (n_sets && !sets))
@@ -173,10 +172,11 @@ int tpjb__io_case_parse_rotor(const char *text, size_t len,
   }
   item top = {root, NULL};
   if (tpjb__is_alias(root) || fy_node_get_type(root) != FYNT_MAPPING) {
-    st = tpjb__fail_at(&r, &top, NULL,
-                 "expected a mapping with the sections bearing, lubricant, "
-                 "operating, ..., got %s",
-                 tpjb__type_name(root));
+    st = tpjb__fail_at(
+        &r, &top, NULL,
+        "expected a mapping with the sections bearing, lubricant, "
+        "operating, ..., got %s",
+        tpjb__type_name(root));
     goto done;
   }
   ci = tpjb_calloc(ctx, 1, sizeof *ci);
@@ -338,7 +338,8 @@ int tpjb_io_rotor_parse(const char *text, size_t len, const char *display_name,
   return st;
 }
 
-/* ---- a case source and its output: section (the post-processing) ---------- */
+/* ---- a case source and its output: section (the post-processing) ----------
+ */
 
 /* The text of a case source: a file, else a built-in case (as
  * tpjb_io_case_read). On failure the reader's own message. */

@@ -58,23 +58,23 @@ size_t tpjb__builtin_length(const char *name);
  * case read for a rotor, which may not hold a rotor section). */
 struct rotor_in;
 int tpjb__io_case_parse_rotor(const char *text, size_t len,
-                              const char *display_name,
-                              const char *const *sets, int n_sets,
-                              tpjb_units *units, tpjb_case *out,
+                              const char *display_name, const char *const *sets,
+                              int n_sets, tpjb_units *units, tpjb_case *out,
                               tpjb_io_output *oo, struct rotor_in *rot,
                               tpjb_ctx *ctx);
 
-/* ---- source.c, case_read.c ------------------------------------------------ */
+/* ---- source.c, case_read.c ------------------------------------------------
+ */
 
 /* Read a whole file (malloc'd, NUL-terminated; *len without the NUL).
  * TPJB_ERR_INPUT naming the file when it cannot be read. */
-int tpjb__read_file(const char *path, char **text, size_t *len,
-                    tpjb_ctx *ctx);
+int tpjb__read_file(const char *path, char **text, size_t *len, tpjb_ctx *ctx);
 /* The text of a case source (file or built-in case name; malloc'd). */
 int tpjb__case_source(const char *source, char **text, size_t *len,
                       tpjb_ctx *ctx);
 
-/* ---- schema_lubricant.c ------------------------------------------------------ */
+/* ---- schema_lubricant.c
+ * ------------------------------------------------------ */
 
 /* The viscosity law's parameters for case.json (visc_<law>.c). */
 void tpjb__viscosity_json(const tpjb_viscosity_params *v, json_t *out);

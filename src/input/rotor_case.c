@@ -33,7 +33,6 @@ static void ro_defaults(struct rotor_in *ri) {
   ri->map_modes = 4;
 }
 
-
 /* A bearing case of rotor.bearings[i] (the item of its `case` value). */
 static int ro_load_case(rd *r, const item *it, const ro_bearing_in *b,
                         tpjb_case *out) {
@@ -46,19 +45,22 @@ static int ro_load_case(rd *r, const item *it, const ro_bearing_in *b,
   if (st > 0 && src[0] != '/') {
     const char *slash = strrchr(r->file, '/');
     if (slash) {
-      snprintf(path, sizeof path, "%.*s/%s", (int)(slash - r->file), r->file, src);
+      snprintf(path, sizeof path, "%.*s/%s", (int)(slash - r->file), r->file,
+               src);
       st = tpjb__read_case_text(r->ctx, path, &text, &len);
     }
   }
   if (st < 0) return st; /* out of memory, or too large */
   snprintf(shown, sizeof shown, "%s", st == 0 ? path : src);
   const char *sets[RO_MAX_SETS];
-  for (int i = 0; i < b->n_set; i++) sets[i] = b->set[i];
+  for (int i = 0; i < b->n_set; i++)
+    sets[i] = b->set[i];
   if (st > 0) {
     const char *bt = tpjb_io_builtin_text(src);
     if (!bt)
-      return FAIL(r, it, "cannot open '%s' (not a file, nor relative to the "
-                         "rotor case, nor a built-in case)",
+      return FAIL(r, it,
+                  "cannot open '%s' (not a file, nor relative to the "
+                  "rotor case, nor a built-in case)",
                   src);
     st = r->read_case(r, bt, tpjb__builtin_length(src), src, sets, b->n_set,
                       out);
@@ -91,9 +93,10 @@ int tpjb__ro_finish(rd *r, case_in *ci, const item *top) {
     if (!m) {
       snprintf(path, sizeof path, "rotor.sections[%d]", i + 1);
       tpjb__find_path(r, path, strlen(path), &it);
-      return tpjb__fail_at(r, &it, "rotor.material",
-                     "required key is missing (or give a material in every "
-                     "section)");
+      return tpjb__fail_at(
+          r, &it, "rotor.material",
+          "required key is missing (or give a material in every "
+          "section)");
     }
     tpjb_rotor_section *q = &p->sections[i];
     q->length = s->length;
@@ -108,12 +111,14 @@ int tpjb__ro_finish(rd *r, case_in *ci, const item *top) {
   const double rho0 = ri->n_sec ? p->sections[0].material.density : 0.0;
   /* discs (by inertia or geometry) and point masses */
   for (int i = 0; i < ri->n_disc + ri->n_mass; i++) {
-    const ro_disc_in *d = i < ri->n_disc ? &ri->disc[i] : &ri->mass[i - ri->n_disc];
+    const ro_disc_in *d =
+        i < ri->n_disc ? &ri->disc[i] : &ri->mass[i - ri->n_disc];
     tpjb_rotor_disc *q = &p->discs[p->n_discs++];
     if (p->n_discs > TPJB_ROTOR_MAX_DISCS) {
       tpjb__find_path(r, "rotor.masses", 12, &it);
-      return tpjb__fail_at(r, &it, "rotor.masses", "discs and masses: at most %d in all",
-                     TPJB_ROTOR_MAX_DISCS);
+      return tpjb__fail_at(r, &it, "rotor.masses",
+                           "discs and masses: at most %d in all",
+                           TPJB_ROTOR_MAX_DISCS);
     }
     memset(q, 0, sizeof *q);
     q->at = d->at;
@@ -162,10 +167,12 @@ int tpjb__ro_finish(rd *r, case_in *ci, const item *top) {
         memcpy(q->table_K[k], b->table[k].K, sizeof q->table_K[k]);
         memcpy(q->table_C[k], b->table[k].C, sizeof q->table_C[k]);
         if (k > 0 && !(b->table[k].speed > b->table[k - 1].speed)) {
-          snprintf(path, sizeof path, "rotor.bearings[%d].table[%d].speed", i + 1, k + 1);
+          snprintf(path, sizeof path, "rotor.bearings[%d].table[%d].speed",
+                   i + 1, k + 1);
           tpjb__find_path(r, path, strlen(path), &it);
-          return tpjb__fail_at(r, &it, path, "speeds must increase (%g rad/s after %g rad/s)",
-                         b->table[k].speed, b->table[k - 1].speed);
+          return tpjb__fail_at(r, &it, path,
+                               "speeds must increase (%g rad/s after %g rad/s)",
+                               b->table[k].speed, b->table[k - 1].speed);
         }
       }
     } else if (b->case_src[0]) {
@@ -208,24 +215,28 @@ int tpjb__ro_finish(rd *r, case_in *ci, const item *top) {
     for (int i = 0; i < a->n_speeds; i++)
       if (!(a->speeds[i] > 0.0)) {
         tpjb__find_path(r, "analysis.speeds", 15, &it);
-        return tpjb__fail_at(r, &it, "analysis.speeds",
-                       "speeds must be > 0 with tpjb bearings (entry %d: %g "
-                       "rad/s; a hydrodynamic film carries no load at rest)",
-                       i + 1, a->speeds[i]);
+        return tpjb__fail_at(
+            r, &it, "analysis.speeds",
+            "speeds must be > 0 with tpjb bearings (entry %d: %g "
+            "rad/s; a hydrodynamic film carries no load at rest)",
+            i + 1, a->speeds[i]);
       }
   if (ri->n_uspeeds) {
     a->n_unbalance_speeds = ri->n_uspeeds;
-    memcpy(a->unbalance_speeds, ri->uspeeds, (size_t)ri->n_uspeeds * sizeof *a->speeds);
+    memcpy(a->unbalance_speeds, ri->uspeeds,
+           (size_t)ri->n_uspeeds * sizeof *a->speeds);
   } else {
     a->n_unbalance_speeds = a->n_speeds;
-    memcpy(a->unbalance_speeds, a->speeds, (size_t)a->n_speeds * sizeof *a->speeds);
+    memcpy(a->unbalance_speeds, a->speeds,
+           (size_t)a->n_speeds * sizeof *a->speeds);
   }
   for (int i = 0; first_case >= 0 && i < a->n_unbalance_speeds; i++)
     if (!(a->unbalance_speeds[i] > 0.0)) {
       tpjb__find_path(r, "analysis.unbalance_speeds", 25, &it);
-      return tpjb__fail_at(r, &it, "analysis.unbalance_speeds",
-                     "speeds must be > 0 with tpjb bearings (entry %d: %g rad/s)",
-                     i + 1, a->unbalance_speeds[i]);
+      return tpjb__fail_at(
+          r, &it, "analysis.unbalance_speeds",
+          "speeds must be > 0 with tpjb bearings (entry %d: %g rad/s)", i + 1,
+          a->unbalance_speeds[i]);
     }
   a->n_modes = ri->n_modes;
   a->frequency = (tpjb_bearing_frequency)ri->frequency;
@@ -243,20 +254,20 @@ int tpjb__ro_finish(rd *r, case_in *ci, const item *top) {
     a->run_static = p->n_supports > 0;
     a->run_map = any_elastic;
     a->run_campbell = a->n_speeds > 0;
-    a->run_unbalance = (ri->n_uspeeds ? ri->n_uspeeds : a->n_speeds) > 1 &&
-                       p->n_unbalance > 0;
+    a->run_unbalance =
+        (ri->n_uspeeds ? ri->n_uspeeds : a->n_speeds) > 1 && p->n_unbalance > 0;
   }
   if ((a->run_campbell || (a->run_unbalance && !ri->n_uspeeds)) &&
       a->n_speeds < 1) {
     tpjb__find_path(r, "analysis", 8, &it);
     return tpjb__fail_at(r, &it, "analysis.speeds",
-                   "required key is missing (campbell and unbalance need "
-                   "speeds)");
+                         "required key is missing (campbell and unbalance need "
+                         "speeds)");
   }
   if (a->run_unbalance && p->n_unbalance < 1) {
     tpjb__find_path(r, "analysis.run", 12, &it);
     return tpjb__fail_at(r, &it, "analysis.run",
-                   "unbalance needs rotor.unbalance masses");
+                         "unbalance needs rotor.unbalance masses");
   }
   if (ri->n_resp) {
     a->n_response = ri->n_resp;
@@ -266,19 +277,22 @@ int tpjb__ro_finish(rd *r, case_in *ci, const item *top) {
       double z = i < p->n_unbalance ? p->unbalance[i].at
                                     : p->supports[i - p->n_unbalance].at;
       int dup = 0;
-      for (int j = 0; j < a->n_response; j++) dup |= fabs(a->response_at[j] - z) < 1e-9;
+      for (int j = 0; j < a->n_response; j++)
+        dup |= fabs(a->response_at[j] - z) < 1e-9;
       if (!dup && a->n_response < TPJB_IO_ROTOR_MAX_RESPONSE)
         a->response_at[a->n_response++] = z;
     }
   }
   double Ltot = 0.0;
-  for (int i = 0; i < p->n_sections; i++) Ltot += p->sections[i].length;
+  for (int i = 0; i < p->n_sections; i++)
+    Ltot += p->sections[i].length;
   for (int i = 0; i < a->n_response; i++)
     if (!(a->response_at[i] >= -1e-9 && a->response_at[i] <= Ltot + 1e-9)) {
       snprintf(path, sizeof path, "analysis.response_at[%d]", i + 1);
       tpjb__find_path(r, path, strlen(path), &it);
-      return tpjb__fail_at(r, &it, path, "must be on the shaft, in [0, %g] m, got %g m",
-                     Ltot, a->response_at[i]);
+      return tpjb__fail_at(r, &it, path,
+                           "must be on the shaft, in [0, %g] m, got %g m", Ltot,
+                           a->response_at[i]);
     }
   if (ri->has_op) {
     a->operating_range[0] = ri->op_range[0];
@@ -333,14 +347,16 @@ int tpjb__ro_read_top(rd *r, const item *top, case_in *ci) {
   if (!rp) {
     if (ap) {
       item a = {fy_node_pair_value(ap), fy_node_pair_key(ap)};
-      return tpjb__fail_at(r, &a, "analysis", "only in a rotor case (with a rotor section)");
+      return tpjb__fail_at(r, &a, "analysis",
+                           "only in a rotor case (with a rotor section)");
     }
     return tpjb__read_section(r, top, topsec, ci);
   }
   if (ci->rot == RO_NESTED) {
     item a = {fy_node_pair_value(rp), fy_node_pair_key(rp)};
-    return tpjb__fail_at(r, &a, "rotor",
-                   "a bearing case of a rotor cannot hold a rotor section");
+    return tpjb__fail_at(
+        r, &a, "rotor",
+        "a bearing case of a rotor cannot hold a rotor section");
   }
   /* the top table with rotor and analysis; bearing, lubricant and
    * operating optional when the document has no bearing section */
@@ -352,8 +368,10 @@ int tpjb__ro_read_top(rd *r, const item *top, case_in *ci) {
     if (no_bearing) keys[n].flags &= ~(unsigned)REQ;
     n++;
   }
-  keys[n++] = (key){"rotor", tpjb__ro_read_rotor, 0, REQ, TPJB_QTY_NONE, 0, 0, NULL};
-  keys[n++] = (key){"analysis", tpjb__ro_read_analysis, 0, 0, TPJB_QTY_NONE, 0, 0, NULL};
+  keys[n++] =
+      (key){"rotor", tpjb__ro_read_rotor, 0, REQ, TPJB_QTY_NONE, 0, 0, NULL};
+  keys[n++] = (key){
+      "analysis", tpjb__ro_read_analysis, 0, 0, TPJB_QTY_NONE, 0, 0, NULL};
   section sec = {keys, n, topsec->req_groups, topsec->finish};
   if (no_bearing) {
     static const char *const needs[] = {"lubricant", "operating", "model",
@@ -362,9 +380,10 @@ int tpjb__ro_read_top(rd *r, const item *top, case_in *ci) {
       struct fy_node_pair *q = tpjb__map_pair(top->v, needs[i]);
       if (q) {
         item a = {fy_node_pair_value(q), fy_node_pair_key(q)};
-        return tpjb__fail_at(r, &a, needs[i],
-                       "only with a bearing section (the bearings of this "
-                       "rotor case are in rotor.bearings[].case)");
+        return tpjb__fail_at(
+            r, &a, needs[i],
+            "only with a bearing section (the bearings of this "
+            "rotor case are in rotor.bearings[].case)");
       }
     }
   }
@@ -394,6 +413,3 @@ int tpjb__ro_read_top(rd *r, const item *top, case_in *ci) {
   }
   return st;
 }
-
-
-

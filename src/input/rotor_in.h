@@ -53,8 +53,8 @@ typedef struct {
 
 struct rotor_in {
   tpjb_io_rotor_case *out;
-  int active;         /* the document has a rotor section */
-  int no_bearing;     /* the document has no bearing section */
+  int active;     /* the document has a rotor section */
+  int no_bearing; /* the document has no bearing section */
   ro_mat_in mat;
   int has_mat;
   int n_sec;

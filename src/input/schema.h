@@ -2,7 +2,7 @@
  *
  * YAML text -> libfyaml document -> --set overrides grafted into the
  * document (set.c) -> table-driven conversion into a tpjb_case (yaml.c,
- * the schema_*.c tables) -> tpjb_case_check (case_read.c).
+ * the schema_*.c tables) -> tpjb_case_check (schema_case.c).
  *
  * Every section is a table of keys (name, reader, destination offset,
  * quantity kind, range) declared next to the checks of that section in
@@ -74,7 +74,8 @@ typedef struct {
   bearing_in b;
   model_in m;
   tpjb_io_output o; /* output: section (issue 6) */
-  struct rotor_in *rot; /* rotor: section (schema_rotor.c, rotor_in.h, issue 7) */
+  struct rotor_in
+      *rot; /* rotor: section (schema_rotor.c, rotor_in.h, issue 7) */
 } case_in;
 
 /* ======================================================================
@@ -111,9 +112,8 @@ typedef struct rd {
   /* Read a bearing case of a rotor case (rotor.bearings[i].case) with the
    * reader reading this document (case_read.c sets it; the rotor's files
    * call back through it, not into the reader's file). */
-  int (*read_case)(struct rd *r, const char *text, size_t len,
-                   const char *name, const char *const *sets, int n_sets,
-                   tpjb_case *out);
+  int (*read_case)(struct rd *r, const char *text, size_t len, const char *name,
+                   const char *const *sets, int n_sets, tpjb_case *out);
 } rd;
 
 /* ======================================================================
@@ -122,8 +122,7 @@ typedef struct rd {
 
 /* Record "LOCATION: PATH: message" (or "LOCATION: message" without a
  * path) as TPJB_ERR_INPUT. */
-int tpjb__fail_at(rd *r, const item *it, const char *path, const char *fmt,
-                  ...)
+int tpjb__fail_at(rd *r, const item *it, const char *path, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 4, 5)))
 #endif
@@ -213,8 +212,8 @@ typedef struct {
 #define SECTION(keys, groups, fin)                                             \
   { keys, NKEYS(keys), groups, fin }
 
-
-/* ---- the readers of key values (yaml.c) ----------------------------------- */
+/* ---- the readers of key values (yaml.c) -----------------------------------
+ */
 
 /* Convert the value to SI with the key's kind (or explicit SI unit) and
  * range-check it; *si receives the SI value. */
@@ -285,7 +284,7 @@ static inline int tpjb__visc_check(rd *r, const tpjb_viscosity_params *v) {
 #define VIS_TAG                                                                \
   { "model", tpjb__read_tag, 0, 0, TPJB_QTY_NONE, 0, 0, NULL }
 #define VIS_BARUS                                                              \
-  NUM("barus", tpjb_viscosity_params, barus, TPJB_QTY_INVERSE_PRESSURE, 0,    \
+  NUM("barus", tpjb_viscosity_params, barus, TPJB_QTY_INVERSE_PRESSURE, 0,     \
       INF, 0)
 extern const section tpjb__operating_section; /* schema_operating.c */
 extern const enum_spec tpjb__rotation_enum;

@@ -75,11 +75,14 @@ static const variant_spec pivot_variant = {"type",
       PAD("inertia_pitch", pad.J_pitch, TPJB_QTY_INERTIA, 0, INF, 0)
 #define PAD_PIVOT                                                              \
   {                                                                            \
-    "pivot", tpjb__read_variant, offsetof(pad_in, pad.pivot), 0, TPJB_QTY_NONE, 0,   \
-        0, &pivot_variant                                                      \
+    "pivot", tpjb__read_variant, offsetof(pad_in, pad.pivot), 0,               \
+        TPJB_QTY_NONE, 0, 0, &pivot_variant                                    \
   }
 #define PAD_PITCH                                                              \
-  { "pitch", tpjb__read_bool, offsetof(pad_in, pitch), 0, TPJB_QTY_NONE, 0, 0, NULL }
+  {                                                                            \
+    "pitch", tpjb__read_bool, offsetof(pad_in, pitch), 0, TPJB_QTY_NONE, 0, 0, \
+        NULL                                                                   \
+  }
 #define ANGLE(name, field, fl) PAD(name, field, TPJB_QTY_ANGLE, -360, 360, fl)
 #define PAD_CLEARANCES                                                         \
   PAD("pad_clearance", Cp, TPJB_QTY_LENGTH, 0, INF, LO_OPEN),                  \
@@ -211,7 +214,7 @@ static int read_pads(rd *r, const item *it, const key *k, void *dst) {
     b->list = 0;
     tpjb__pad_in_init(&b->pattern);
     st = tpjb__read_section(r, it, fixed ? &fixed_pattern : &tilting_pattern,
-                      &b->pattern);
+                            &b->pattern);
     b->pattern.pad.pitch_free = b->pattern.pitch;
     return st;
   }
@@ -266,12 +269,15 @@ static const enum_spec circumferential_enum = {2, circumferential_names, NULL,
 
 static int bearing_finish(rd *r, const item *map, void *dst, const item *vals);
 
-#define BEARING_ROUGHNESS /* the warnings' film parameter (warnings.h) */ \
+#define BEARING_ROUGHNESS /* the warnings' film parameter (warnings.h) */      \
   BRG("roughness", c.limits.roughness, TPJB_QTY_LENGTH, 0, 1e-3, 0)
 static const key tilting_keys[] = {
-    BEARING_TAG, BEARING_SIZE, BEARING_ROUGHNESS,
+    BEARING_TAG,
+    BEARING_SIZE,
+    BEARING_ROUGHNESS,
     BRG("pad_clearance", b.Cp, TPJB_QTY_LENGTH, 0, INF, LO_OPEN),
-    BEARING_PRELOAD, BEARING_PADS(REQ)};
+    BEARING_PRELOAD,
+    BEARING_PADS(REQ)};
 static const key fixed_keys[] = {
     BEARING_TAG,
     BEARING_SIZE,
@@ -297,12 +303,12 @@ static const int bearing_type_values[] = {TPJB_BEARING_TILTING_PAD,
                                           TPJB_BEARING_FIXED};
 static const section *const bearing_secs[] = {&bearing_tilting, &bearing_fixed};
 const variant_spec tpjb__bearing_variant = {"type",
-                                             0,
-                                             2,
-                                             bearing_type_names,
-                                             bearing_type_values,
-                                             bearing_secs,
-                                             offsetof(case_in, c.bearing.type)};
+                                            0,
+                                            2,
+                                            bearing_type_names,
+                                            bearing_type_values,
+                                            bearing_secs,
+                                            offsetof(case_in, c.bearing.type)};
 
 /* Geometry-dependent keys of a fixed bearing. */
 static int bearing_finish(rd *r, const item *map, void *dst, const item *vals) {
@@ -312,10 +318,11 @@ static int bearing_finish(rd *r, const item *map, void *dst, const item *vals) {
   const section *sec = fixed ? &bearing_fixed : &bearing_tilting;
   const item *cb = tpjb__val_of(sec, vals, "bearing_clearance");
   int st;
-  const char *cp_name =
-      fixed && tpjb__val_of(sec, vals, "clearance") ? "clearance" : "pad_clearance";
-  if ((st = clearances(r, map, sec, vals, cp_name, &b->Cp, &b->Cb,
-                       &b->preload, 1)) != 0)
+  const char *cp_name = fixed && tpjb__val_of(sec, vals, "clearance")
+                            ? "clearance"
+                            : "pad_clearance";
+  if ((st = clearances(r, map, sec, vals, cp_name, &b->Cp, &b->Cb, &b->preload,
+                       1)) != 0)
     return st;
   if (cb && !(b->Cb <= b->Cp)) {
     size_t old = tpjb__push(r, "bearing_clearance");
@@ -356,9 +363,10 @@ static int bearing_finish(rd *r, const item *map, void *dst, const item *vals) {
   for (int g = 0; g < G_N; g++) {
     const item *x = tpjb__val_of(sec, vals, names[g]);
     if (g == G_PRELOAD && !x) x = tpjb__val_of(sec, vals, "bearing_clearance");
-    const char *kname = x && g == G_PRELOAD && !tpjb__val_of(sec, vals, "preload")
-                            ? "bearing_clearance"
-                            : names[g];
+    const char *kname =
+        x && g == G_PRELOAD && !tpjb__val_of(sec, vals, "preload")
+            ? "bearing_clearance"
+            : names[g];
     if (x && !use[b->geometry][g]) {
       size_t old = tpjb__push(r, kname);
       st = FAIL(r, x, "not used by geometry %s", gname);
@@ -378,4 +386,3 @@ static int bearing_finish(rd *r, const item *map, void *dst, const item *vals) {
         (b->geometry == TPJB_FIXED_PARTIAL_ARC ? 270.0 : 90.0) / DEG_PER_RAD;
   return 0;
 }
-

@@ -20,16 +20,21 @@ static int assemble(rd *r, const item *map, void *dst, const item *vals);
 static const key top_keys[] = {
     {"name", tpjb__read_string, offsetof(case_in, c.name), 0, TPJB_QTY_NONE, 0,
      sizeof(((tpjb_case *)0)->name), NULL},
-    {"bearing", tpjb__read_variant, 0, REQ, TPJB_QTY_NONE, 0, 0, &tpjb__bearing_variant},
-    {"lubricant", tpjb__read_map, offsetof(case_in, c.lubricant), REQ, TPJB_QTY_NONE,
-     0, 0, &tpjb__lubricant_section},
-    {"operating", tpjb__read_map, 0, REQ, TPJB_QTY_NONE, 0, 0, &tpjb__operating_section},
+    {"bearing", tpjb__read_variant, 0, REQ, TPJB_QTY_NONE, 0, 0,
+     &tpjb__bearing_variant},
+    {"lubricant", tpjb__read_map, offsetof(case_in, c.lubricant), REQ,
+     TPJB_QTY_NONE, 0, 0, &tpjb__lubricant_section},
+    {"operating", tpjb__read_map, 0, REQ, TPJB_QTY_NONE, 0, 0,
+     &tpjb__operating_section},
     {"model", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__model_section},
     {"mesh", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__mesh_section},
-    {"solver", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__solver_section},
+    {"solver", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0,
+     &tpjb__solver_section},
     {"tehd", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__tehd_section},
-    {"output", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__output_section},
-    {"limits", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &tpjb__limits_section},
+    {"output", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0,
+     &tpjb__output_section},
+    {"limits", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0,
+     &tpjb__limits_section},
     {"sweep", tpjb__read_sweep, 0, 0, TPJB_QTY_NONE, 0, 0, NULL}};
 const section tpjb__top_section = SECTION(top_keys, 0, assemble);
 
@@ -44,8 +49,7 @@ static int assemble(rd *r, const item *map, void *dst, const item *vals) {
   tpjb_case *c = &ci->c;
   bearing_in *b = &ci->b;
   tpjb_bearing_params *bp = &c->bearing;
-  if (ci->rot && ci->rot != RO_NESTED && ci->rot->active &&
-      ci->rot->no_bearing)
+  if (ci->rot && ci->rot != RO_NESTED && ci->rot->active && ci->rot->no_bearing)
     return 0; /* a rotor case without a bearing of its own (rotor_case.c) */
   int dir = c->operating.direction;
   int fixed = bp->type == TPJB_BEARING_FIXED;
@@ -98,10 +102,11 @@ static int assemble(rd *r, const item *map, void *dst, const item *vals) {
                    !isnan(p->Cb) ? "bearing_clearance" : "pad_clearance");
           item it;
           tpjb__find_path(r, path, strlen(path), &it);
-          return tpjb__fail_at(r, &it, path,
-                         "the bearing clearance %g m is larger than the pad "
-                         "clearance %g m (negative preload)",
-                         Cb, q->Cp);
+          return tpjb__fail_at(
+              r, &it, path,
+              "the bearing clearance %g m is larger than the pad "
+              "clearance %g m (negative preload)",
+              Cb, q->Cp);
         }
         q->preload = 1.0 - Cb / q->Cp;
       } else {
@@ -127,4 +132,3 @@ static int assemble(rd *r, const item *map, void *dst, const item *vals) {
   if ((st = tpjb_case_check(c, r->ctx)) != 0) return tpjb__relocate(r, st);
   return 0;
 }
-

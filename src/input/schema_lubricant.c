@@ -12,12 +12,13 @@
 
 #include "schema.h"
 
-/* ---- viscosity: the laws' registry -------------------------------------------
- * One line per law of TPJB_VISCOSITY_LIST (include/tpjb/lubricant.h): the
- * law's keys and its case.json fields, in src/input/visc_<law>.c. The
- * law's value rules are its own check in src/lubricant/viscosity.c
- * (tpjb_viscosity_check), run by the law's section when its keys are read
- * (tpjb__visc_check), so a rule is checked, and worded, once. */
+/* ---- viscosity: the laws' registry
+ * ------------------------------------------- One line per law of
+ * TPJB_VISCOSITY_LIST (include/tpjb/lubricant.h): the law's keys and its
+ * case.json fields, in src/input/visc_<law>.c. The law's value rules are its
+ * own check in src/lubricant/viscosity.c (tpjb_viscosity_check), run by the
+ * law's section when its keys are read (tpjb__visc_check), so a rule is
+ * checked, and worded, once. */
 
 static const tpjb__visc_law *const visc_laws[TPJB_VISCOSITY_COUNT] = {
     [TPJB_VISCOSITY_CONSTANT] = &tpjb__visc_constant,
@@ -37,8 +38,13 @@ static int read_viscosity(rd *r, const item *it, const key *k, void *dst) {
   const section *secs[TPJB_VISCOSITY_COUNT];
   for (int i = 0; i < TPJB_VISCOSITY_COUNT; i++)
     secs[i] = visc_laws[i] ? visc_laws[i]->keys : NULL;
-  const variant_spec v = {"model", -1, TPJB_VISCOSITY_COUNT, visc_names, NULL,
-                          secs, offsetof(tpjb_viscosity_params, model)};
+  const variant_spec v = {"model",
+                          -1,
+                          TPJB_VISCOSITY_COUNT,
+                          visc_names,
+                          NULL,
+                          secs,
+                          offsetof(tpjb_viscosity_params, model)};
   key kv = *k;
   kv.aux = &v;
   return tpjb__read_variant(r, it, &kv, dst);
@@ -96,13 +102,14 @@ static const variant_spec density_variant = {
 
 static int read_density(rd *r, const item *it, const key *k, void *dst) {
   tpjb_density_params *d = (tpjb_density_params *)((char *)dst + k->off);
-  if (it->v && fy_node_get_type(it->v) == FYNT_MAPPING && !tpjb__is_alias(it->v)) {
+  if (it->v && fy_node_get_type(it->v) == FYNT_MAPPING &&
+      !tpjb__is_alias(it->v)) {
     key kv = *k;
     kv.aux = &density_variant;
     return tpjb__read_variant(r, it, &kv, dst);
   }
-  static const key rho = {"density",        tpjb__read_num, 0,   LO_OPEN,
-                          TPJB_QTY_DENSITY, 0,        INF, NULL};
+  static const key rho = {
+      "density", tpjb__read_num, 0, LO_OPEN, TPJB_QTY_DENSITY, 0, INF, NULL};
   int st = tpjb__get_number(r, it, &rho, NULL, 0, &d->rho);
   if (st) return st;
   d->model = TPJB_DENSITY_CONSTANT;
@@ -121,14 +128,8 @@ static int read_coefficients(rd *r, const item *it, const key *k, void *dst) {
     return FAIL(r, it, "expected %s, got %d", what, n);
   for (int i = 0; i < n; i++) {
     item e = {fy_node_sequence_get_by_index(it->v, i), it->v};
-    key kc = {"c",
-              tpjb__read_num,
-              0,
-              i == 0 ? LO_OPEN : 0,
-              TPJB_QTY_NONE,
-              i == 0 ? 0.0 : -INF,
-              INF,
-              NULL};
+    key kc = {"c",           tpjb__read_num,      0,   i == 0 ? LO_OPEN : 0,
+              TPJB_QTY_NONE, i == 0 ? 0.0 : -INF, INF, NULL};
     size_t old = tpjb__push_index(r, i + 1);
     st = tpjb__get_number(r, &e, &kc, NULL, 0, &q->c[i]);
     tpjb__pop(r, old);
@@ -146,7 +147,8 @@ static const section poly_section = SECTION(poly_keys, 0, NULL);
 /* specific_heat, conductivity: a number or {T_ref, coefficients}. */
 static int read_poly(rd *r, const item *it, const key *k, void *dst) {
   tpjb_poly *q = (tpjb_poly *)((char *)dst + k->off);
-  if (it->v && fy_node_get_type(it->v) == FYNT_MAPPING && !tpjb__is_alias(it->v))
+  if (it->v && fy_node_get_type(it->v) == FYNT_MAPPING &&
+      !tpjb__is_alias(it->v))
     return tpjb__read_section(r, it, &poly_section, q);
   key kv = *k;
   kv.off = 0;
@@ -164,10 +166,9 @@ static int lubricant_finish(rd *r, const item *map, void *dst,
 static const key lubricant_keys[] = {
     {"name", tpjb__read_string, offsetof(tpjb_lubricant_params, name), 0,
      TPJB_QTY_NONE, 0, sizeof(((tpjb_lubricant_params *)0)->name), NULL},
-    LUB("viscosity", read_viscosity, viscosity, TPJB_QTY_NONE, 0, 0, REQ,
-        NULL),
-    LUB("barus", tpjb__read_num, viscosity.barus, TPJB_QTY_INVERSE_PRESSURE, 0, INF,
-        0, NULL),
+    LUB("viscosity", read_viscosity, viscosity, TPJB_QTY_NONE, 0, 0, REQ, NULL),
+    LUB("barus", tpjb__read_num, viscosity.barus, TPJB_QTY_INVERSE_PRESSURE, 0,
+        INF, 0, NULL),
     LUB("density", read_density, density, TPJB_QTY_DENSITY, 0, INF, 0, NULL),
     LUB("specific_heat", read_poly, specific_heat, TPJB_QTY_SPECIFIC_HEAT, 0,
         INF, LO_OPEN, NULL),
@@ -189,4 +190,3 @@ static int lubricant_finish(rd *r, const item *map, void *dst,
   }
   return 0;
 }
-

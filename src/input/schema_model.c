@@ -40,14 +40,14 @@ static const variant_spec mixing_variant = {
     "form", -1, 3, mixing_names, NULL, mixing_secs, offsetof(model_in, mixing)};
 
 static const key model_keys[] = {
-    {"level", tpjb__read_enum, offsetof(case_in, c.model.level), 0, TPJB_QTY_NONE, 0,
-     0, &level_enum},
+    {"level", tpjb__read_enum, offsetof(case_in, c.model.level), 0,
+     TPJB_QTY_NONE, 0, 0, &level_enum},
     {"cavitation", tpjb__read_enum, offsetof(case_in, c.model.cavitation), 0,
      TPJB_QTY_NONE, 0, 0, &cavitation_enum},
     NUM("cavitation_pressure", case_in, c.model.p_cav, TPJB_QTY_PRESSURE,
         -101325, 0, 0),
-    {"energy", tpjb__read_enum, offsetof(case_in, m.energy), 0, TPJB_QTY_NONE, 0, 0,
-     &energy_enum},
+    {"energy", tpjb__read_enum, offsetof(case_in, m.energy), 0, TPJB_QTY_NONE,
+     0, 0, &energy_enum},
     {"mixing", tpjb__read_variant, offsetof(case_in, m), 0, TPJB_QTY_NONE, 0, 0,
      &mixing_variant}};
 const section tpjb__model_section = SECTION(model_keys, 0, NULL);
@@ -76,7 +76,8 @@ static const key solver_keys[] = {
 const section tpjb__solver_section = SECTION(solver_keys, 0, NULL);
 
 /* ---- limits: the design limits of the warnings (warnings.h,
- * docs/user/input.md "Design limits") --------------------------------------- */
+ * docs/user/input.md "Design limits") ---------------------------------------
+ */
 
 #define LIM(name, field, kind, lo, hi, fl)                                     \
   NUM(name, case_in, c.limits.field, kind, lo, hi, fl)
@@ -101,20 +102,20 @@ const section tpjb__limits_section = SECTION(limits_keys, 0, NULL);
 static const char *const format_names[] = {"csv", "hdf5"};
 static const enum_spec format_enum = {2, format_names, NULL, NULL, 0};
 static const key output_keys[] = {
-    {"format", tpjb__read_enum, offsetof(case_in, o.format), 0, TPJB_QTY_NONE, 0, 0,
-     &format_enum},
-    {"plots", tpjb__read_bool, offsetof(case_in, o.plots), 0, TPJB_QTY_NONE, 0, 0,
+    {"format", tpjb__read_enum, offsetof(case_in, o.format), 0, TPJB_QTY_NONE,
+     0, 0, &format_enum},
+    {"plots", tpjb__read_bool, offsetof(case_in, o.plots), 0, TPJB_QTY_NONE, 0,
+     0, NULL},
+    {"vtk", tpjb__read_bool, offsetof(case_in, o.vtk), 0, TPJB_QTY_NONE, 0, 0,
      NULL},
-    {"vtk", tpjb__read_bool, offsetof(case_in, o.vtk), 0, TPJB_QTY_NONE, 0, 0, NULL},
-    {"report", tpjb__read_bool, offsetof(case_in, o.report), 0, TPJB_QTY_NONE, 0, 0,
-     NULL}};
+    {"report", tpjb__read_bool, offsetof(case_in, o.report), 0, TPJB_QTY_NONE,
+     0, 0, NULL}};
 const section tpjb__output_section = SECTION(output_keys, 0, NULL);
 
 /* sweep: a mapping of key paths to value lists or ranges, read and checked
  * by the sweep planner (sweep.c); `tpjb run` of the case ignores it. */
 int tpjb__read_sweep(rd *r, const item *it, const key *k, void *dst) {
   (void)k, (void)dst;
-  return tpjb__want_mapping(r, it,
-                      "a mapping of key paths to lists or {from, to, count}");
+  return tpjb__want_mapping(
+      r, it, "a mapping of key paths to lists or {from, to, count}");
 }
-

@@ -18,14 +18,14 @@
   NUM(name, case_in, c.operating.field, kind, lo, hi, fl)
 #define VEC(name, field, kind, lo, hi, fl)                                     \
   {                                                                            \
-    name, tpjb__read_vec2, offsetof(case_in, c.operating.field), fl, kind, lo, hi,   \
-        NULL                                                                   \
+    name, tpjb__read_vec2, offsetof(case_in, c.operating.field), fl, kind, lo, \
+        hi, NULL                                                               \
   }
 
 static const char *const rotation_names[] = {"ccw", "cw"};
 static const int rotation_values[] = {1, -1};
-const enum_spec tpjb__rotation_enum = {2, rotation_names, rotation_values,
-                                        NULL, 0};
+const enum_spec tpjb__rotation_enum = {2, rotation_names, rotation_values, NULL,
+                                       0};
 
 static const key supply_keys[] = {
     OPR("temperature", T_supply, TPJB_QTY_TEMPERATURE, 0, INF, LO_OPEN),
@@ -43,7 +43,8 @@ static const section supply_section = SECTION(supply_keys, 0, NULL);
 static int read_journal_temperature(rd *r, const item *it, const key *k,
                                     void *dst) {
   double *out = (double *)((char *)dst + k->off);
-  if (it->v && fy_node_get_type(it->v) == FYNT_SCALAR && !tpjb__is_alias(it->v)) {
+  if (it->v && fy_node_get_type(it->v) == FYNT_SCALAR &&
+      !tpjb__is_alias(it->v)) {
     size_t len;
     const char *s = fy_node_get_scalar(it->v, &len);
     if (s && len == 9 && !memcmp(s, "adiabatic", 9)) {
@@ -82,4 +83,3 @@ static int operating_finish(rd *r, const item *map, void *dst,
       tpjb__val_of(&tpjb__operating_section, vals, "journal_position") != NULL;
   return 0;
 }
-

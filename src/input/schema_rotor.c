@@ -14,9 +14,13 @@
 
 #include "rotor_in.h"
 
-#define RO(name, T, field, kind, lo, hi, fl) NUM(name, T, field, kind, lo, hi, fl)
+#define RO(name, T, field, kind, lo, hi, fl)                                   \
+  NUM(name, T, field, kind, lo, hi, fl)
 #define RO_SI(name, T, field, unit, lo, hi, fl)                                \
-  { name, tpjb__read_num_si, offsetof(T, field), fl, TPJB_QTY_NONE, lo, hi, unit }
+  {                                                                            \
+    name, tpjb__read_num_si, offsetof(T, field), fl, TPJB_QTY_NONE, lo, hi,    \
+        unit                                                                   \
+  }
 
 /* A list of mappings of one section: entries at base + i stride. */
 static int ro_list(rd *r, const item *it, const section *sec, void *base,
@@ -27,7 +31,8 @@ static int ro_list(rd *r, const item *it, const section *sec, void *base,
   int st = tpjb__want_sequence(r, it, w);
   if (st) return st;
   int n = fy_node_sequence_item_count(it->v);
-  if (n > max) return FAIL(r, it, "expected at most %d %s, got %d", max, what, n);
+  if (n > max)
+    return FAIL(r, it, "expected at most %d %s, got %d", max, what, n);
   for (int i = 0; i < n; i++) {
     item e = {fy_node_sequence_get_by_index(it->v, i), it->v};
     void *dst = (char *)base + (size_t)i * stride;
@@ -47,14 +52,16 @@ static int ro_read_mat2(rd *r, const item *it, const key *k, void *dst) {
   double(*m)[2] = (double(*)[2])(void *)((char *)dst + k->off);
   const char *unit = k->aux;
   int st;
-  if (it->v && !tpjb__is_alias(it->v) && fy_node_get_type(it->v) == FYNT_SEQUENCE) {
+  if (it->v && !tpjb__is_alias(it->v) &&
+      fy_node_get_type(it->v) == FYNT_SEQUENCE) {
     const char *what = "a number or a 2 x 2 matrix [[XX, XY], [YX, YY]]";
     int n = fy_node_sequence_item_count(it->v);
     if (n != 2) return FAIL(r, it, "expected %s, got %d rows", what, n);
     for (int a = 0; a < 2; a++) {
       item row = {fy_node_sequence_get_by_index(it->v, a), it->v};
       size_t old = tpjb__push_index(r, a + 1);
-      if ((st = tpjb__want_sequence(r, &row, "a row of two numbers [X, Y]")) == 0 &&
+      if ((st = tpjb__want_sequence(r, &row, "a row of two numbers [X, Y]")) ==
+              0 &&
           fy_node_sequence_item_count(row.v) != 2)
         st = FAIL(r, &row, "expected a row of two numbers [X, Y], got %d",
                   fy_node_sequence_item_count(row.v));
@@ -81,7 +88,8 @@ static int ro_read_pair(rd *r, const item *it, const key *k, void *dst) {
   double *v = (double *)((char *)dst + k->off);
   const char *unit = k->aux;
   int st;
-  if (it->v && !tpjb__is_alias(it->v) && fy_node_get_type(it->v) == FYNT_SEQUENCE) {
+  if (it->v && !tpjb__is_alias(it->v) &&
+      fy_node_get_type(it->v) == FYNT_SEQUENCE) {
     int n = fy_node_sequence_item_count(it->v);
     if (n != 2)
       return FAIL(r, it, "expected a number or [X, Y], got %d values", n);
@@ -105,7 +113,8 @@ static const key ro_mat_keys[] = {
     RO("density", ro_mat_in, density, TPJB_QTY_DENSITY, 0, INF, REQ),
     RO("E", ro_mat_in, E, TPJB_QTY_MODULUS, 0, INF, REQ | LO_OPEN),
     RO("G", ro_mat_in, G, TPJB_QTY_MODULUS, 0, INF, LO_OPEN | GROUP(1)),
-    RO("poisson", ro_mat_in, poisson, TPJB_QTY_NONE, 0, 0.5, HI_OPEN | GROUP(1))};
+    RO("poisson", ro_mat_in, poisson, TPJB_QTY_NONE, 0, 0.5,
+       HI_OPEN | GROUP(1))};
 static const section ro_mat_section = SECTION(ro_mat_keys, 1u << 1, NULL);
 
 void tpjb__ro_mat_init(ro_mat_in *m) {
@@ -129,8 +138,8 @@ static const key ro_sec_keys[] = {
        REQ | LO_OPEN),
     RO("inner_diameter", ro_section_in, Di, TPJB_QTY_LENGTH, 0, INF, 0),
     INT("elements", ro_section_in, elements, 1, TPJB_ROTOR_MAX_NODES, 0),
-    {"material", ro_read_mat, offsetof(ro_section_in, mat), 0, TPJB_QTY_NONE,
-     0, (double)offsetof(ro_section_in, has_mat), NULL}};
+    {"material", ro_read_mat, offsetof(ro_section_in, mat), 0, TPJB_QTY_NONE, 0,
+     (double)offsetof(ro_section_in, has_mat), NULL}};
 static const section ro_sec_section = SECTION(ro_sec_keys, 0, NULL);
 static void ro_sec_init(void *p) {
   ro_section_in *s = p;
@@ -166,8 +175,9 @@ static int ro_disc_finish(rd *r, const item *map, void *dst, const item *vals) {
       const item *x = tpjb__val_of(sec, vals, geo[i]);
       if (x) {
         size_t old = tpjb__push(r, geo[i]);
-        st = FAIL(r, x, "only with outer_diameter (a disc by geometry); a "
-                        "disc by mass takes Ip and Id");
+        st = FAIL(r, x,
+                  "only with outer_diameter (a disc by geometry); a "
+                  "disc by mass takes Ip and Id");
         tpjb__pop(r, old);
         return st;
       }
@@ -178,8 +188,9 @@ static int ro_disc_finish(rd *r, const item *map, void *dst, const item *vals) {
     const item *x = tpjb__val_of(sec, vals, ine[i]);
     if (x) {
       size_t old = tpjb__push(r, ine[i]);
-      st = FAIL(r, x, "only with mass (a disc by inertia); a disc by geometry "
-                      "computes it");
+      st = FAIL(r, x,
+                "only with mass (a disc by inertia); a disc by geometry "
+                "computes it");
       tpjb__pop(r, old);
       return st;
     }
@@ -221,28 +232,35 @@ static const key ro_added_keys[] = {
     RO("density", tpjb_rotor_added, density, TPJB_QTY_DENSITY, 0, INF, 0)};
 static const section ro_added_section =
     SECTION(ro_added_keys, 0, ro_added_finish);
-static int ro_added_finish(rd *r, const item *map, void *dst, const item *vals) {
+static int ro_added_finish(rd *r, const item *map, void *dst,
+                           const item *vals) {
   (void)map;
   tpjb_rotor_added *a = dst;
   if (!tpjb__val_of(&ro_added_section, vals, "density")) a->density = NAN;
   (void)r;
   return 0;
 }
-static void ro_added_init(void *p) { memset(p, 0, sizeof(tpjb_rotor_added)); }
+static void ro_added_init(void *p) {
+  memset(p, 0, sizeof(tpjb_rotor_added));
+}
 
 static const key ro_unb_keys[] = {
     RO("at", tpjb_rotor_unbalance, at, TPJB_QTY_LENGTH, -INF, INF, REQ),
     RO_SI("amount", tpjb_rotor_unbalance, amount, "kg m", 0, INF, REQ),
     RO("phase", tpjb_rotor_unbalance, phase, TPJB_QTY_ANGLE, -360, 360, 0)};
 static const section ro_unb_section = SECTION(ro_unb_keys, 0, NULL);
-static void ro_unb_init(void *p) { memset(p, 0, sizeof(tpjb_rotor_unbalance)); }
+static void ro_unb_init(void *p) {
+  memset(p, 0, sizeof(tpjb_rotor_unbalance));
+}
 
 static const key ro_load_keys[] = {
     RO("at", tpjb_rotor_load, at, TPJB_QTY_LENGTH, -INF, INF, REQ),
-    {"force", tpjb__read_vec2, offsetof(tpjb_rotor_load, force), REQ, TPJB_QTY_FORCE,
-     -INF, INF, NULL}};
+    {"force", tpjb__read_vec2, offsetof(tpjb_rotor_load, force), REQ,
+     TPJB_QTY_FORCE, -INF, INF, NULL}};
 static const section ro_load_section = SECTION(ro_load_keys, 0, NULL);
-static void ro_load_init(void *p) { memset(p, 0, sizeof(tpjb_rotor_load)); }
+static void ro_load_init(void *p) {
+  memset(p, 0, sizeof(tpjb_rotor_load));
+}
 
 /* ---- bearings ------------------------------------------------------------ */
 
@@ -253,7 +271,9 @@ static const key ro_tpoint_keys[] = {
     {"C", ro_read_mat2, offsetof(ro_tpoint_in, C), REQ, TPJB_QTY_NONE, -INF,
      INF, "N s/m"}};
 static const section ro_tpoint_section = SECTION(ro_tpoint_keys, 0, NULL);
-static void ro_tpoint_init(void *p) { memset(p, 0, sizeof(ro_tpoint_in)); }
+static void ro_tpoint_init(void *p) {
+  memset(p, 0, sizeof(ro_tpoint_in));
+}
 
 static int ro_read_table(rd *r, const item *it, const key *k, void *dst) {
   ro_bearing_in *b = dst;
@@ -269,7 +289,8 @@ static int ro_read_table(rd *r, const item *it, const key *k, void *dst) {
 static int ro_read_sets(rd *r, const item *it, const key *k, void *dst) {
   ro_bearing_in *b = dst;
   (void)k;
-  int st = tpjb__want_sequence(r, it, "a list of KEY=VALUE overrides of the bearing case");
+  int st = tpjb__want_sequence(
+      r, it, "a list of KEY=VALUE overrides of the bearing case");
   if (st) return st;
   int n = fy_node_sequence_item_count(it->v);
   if (n > RO_MAX_SETS)
@@ -288,13 +309,13 @@ static int ro_read_sets(rd *r, const item *it, const key *k, void *dst) {
   return 0;
 }
 
-static const key ro_ped_keys[] = {
-    {"mass", ro_read_pair, offsetof(ro_ped_in, mass), REQ, TPJB_QTY_MASS, 0,
-     INF, NULL},
-    {"K", ro_read_pair, offsetof(ro_ped_in, K), REQ, TPJB_QTY_STIFFNESS, 0, INF,
-     NULL},
-    {"C", ro_read_pair, offsetof(ro_ped_in, C), 0, TPJB_QTY_NONE, 0, INF,
-     "N s/m"}};
+static const key ro_ped_keys[] = {{"mass", ro_read_pair,
+                                   offsetof(ro_ped_in, mass), REQ,
+                                   TPJB_QTY_MASS, 0, INF, NULL},
+                                  {"K", ro_read_pair, offsetof(ro_ped_in, K),
+                                   REQ, TPJB_QTY_STIFFNESS, 0, INF, NULL},
+                                  {"C", ro_read_pair, offsetof(ro_ped_in, C), 0,
+                                   TPJB_QTY_NONE, 0, INF, "N s/m"}};
 static const section ro_ped_section;
 static int ro_ped_finish(rd *r, const item *map, void *dst, const item *vals) {
   ro_ped_in *q = dst;
@@ -314,21 +335,21 @@ static const section ro_ped_section = SECTION(ro_ped_keys, 0, ro_ped_finish);
 static int ro_bearing_finish(rd *r, const item *map, void *dst,
                              const item *vals);
 static const key ro_brg_keys[] = {
-    {"name", tpjb__read_string, offsetof(ro_bearing_in, name), 0, TPJB_QTY_NONE, 0,
-     sizeof(((ro_bearing_in *)0)->name), NULL},
+    {"name", tpjb__read_string, offsetof(ro_bearing_in, name), 0, TPJB_QTY_NONE,
+     0, sizeof(((ro_bearing_in *)0)->name), NULL},
     RO("at", ro_bearing_in, at, TPJB_QTY_LENGTH, -INF, INF, REQ),
     {"K", ro_read_mat2, offsetof(ro_bearing_in, K), GROUP(1),
      TPJB_QTY_STIFFNESS, -INF, INF, NULL},
-    {"C", ro_read_mat2, offsetof(ro_bearing_in, C), 0, TPJB_QTY_NONE, -INF,
-     INF, "N s/m"},
+    {"C", ro_read_mat2, offsetof(ro_bearing_in, C), 0, TPJB_QTY_NONE, -INF, INF,
+     "N s/m"},
     {"table", ro_read_table, 0, GROUP(1), TPJB_QTY_NONE, 0, 0, NULL},
     {"case", tpjb__read_string, offsetof(ro_bearing_in, case_src), GROUP(1),
      TPJB_QTY_NONE, 0, MAX_TEXT, NULL},
     {"set", ro_read_sets, 0, 0, TPJB_QTY_NONE, 0, 0, NULL},
     {"rigid", tpjb__read_bool, offsetof(ro_bearing_in, rigid), GROUP(1),
      TPJB_QTY_NONE, 0, 0, NULL},
-    {"pedestal", tpjb__read_map, offsetof(ro_bearing_in, ped), 0, TPJB_QTY_NONE, 0, 0,
-     &ro_ped_section}};
+    {"pedestal", tpjb__read_map, offsetof(ro_bearing_in, ped), 0, TPJB_QTY_NONE,
+     0, 0, &ro_ped_section}};
 static const section ro_brg_section =
     SECTION(ro_brg_keys, 1u << 1, ro_bearing_finish);
 
@@ -346,7 +367,8 @@ static int ro_bearing_finish(rd *r, const item *map, void *dst,
     tpjb__pop(r, old);
     return st;
   }
-  if ((x = tpjb__val_of(sec, vals, "set")) && !tpjb__val_of(sec, vals, "case")) {
+  if ((x = tpjb__val_of(sec, vals, "set")) &&
+      !tpjb__val_of(sec, vals, "case")) {
     size_t old = tpjb__push(r, "set");
     st = FAIL(r, x, "only with case (overrides of the bearing case)");
     tpjb__pop(r, old);
@@ -371,9 +393,10 @@ static void ro_brg_init(void *p) {
   memset(b, 0, sizeof *b);
 }
 
-/* ---- rotor ----------------------------------------------------------------- */
+/* ---- rotor -----------------------------------------------------------------
+ */
 
-#define RO_LIST_READER(fn, field, count, sec, max, init, what)                \
+#define RO_LIST_READER(fn, field, count, sec, max, init, what)                 \
   static int fn(rd *r, const item *it, const key *k, void *dst) {              \
     (void)k;                                                                   \
     struct rotor_in *ri = dst;                                                 \
@@ -396,8 +419,8 @@ RO_LIST_READER(ro_read_bearings, brg, n_brg, ro_brg_section,
                TPJB_ROTOR_MAX_SUPPORTS, ro_brg_init, "bearings")
 
 static const key ro_model_keys[] = {
-    {"shear", tpjb__read_bool, offsetof(struct rotor_in, shear), 0, TPJB_QTY_NONE, 0,
-     0, NULL},
+    {"shear", tpjb__read_bool, offsetof(struct rotor_in, shear), 0,
+     TPJB_QTY_NONE, 0, 0, NULL},
     {"rotary_inertia", tpjb__read_bool, offsetof(struct rotor_in, rotary), 0,
      TPJB_QTY_NONE, 0, 0, NULL},
     {"gyroscopic", tpjb__read_bool, offsetof(struct rotor_in, gyro), 0,
@@ -405,14 +428,14 @@ static const key ro_model_keys[] = {
     RO("shear_factor", struct rotor_in, shear_factor, TPJB_QTY_NONE, 0, 2,
        LO_OPEN)};
 static const section ro_model_section = SECTION(ro_model_keys, 0, NULL);
-static const key ro_mesh_keys[] = {
-    RO("max_element_length", struct rotor_in, max_len, TPJB_QTY_LENGTH, 0, INF,
-       LO_OPEN)};
+static const key ro_mesh_keys[] = {RO("max_element_length", struct rotor_in,
+                                      max_len, TPJB_QTY_LENGTH, 0, INF,
+                                      LO_OPEN)};
 static const section ro_mesh_section = SECTION(ro_mesh_keys, 0, NULL);
 
 static const key ro_rotor_keys[] = {
-    {"material", ro_read_mat, offsetof(struct rotor_in, mat), 0,
-     TPJB_QTY_NONE, 0, (double)offsetof(struct rotor_in, has_mat), NULL},
+    {"material", ro_read_mat, offsetof(struct rotor_in, mat), 0, TPJB_QTY_NONE,
+     0, (double)offsetof(struct rotor_in, has_mat), NULL},
     {"sections", ro_read_sections, 0, REQ, TPJB_QTY_NONE, 0, 0, NULL},
     {"discs", ro_read_discs, 0, 0, TPJB_QTY_NONE, 0, 0, NULL},
     {"masses", ro_read_masses, 0, 0, TPJB_QTY_NONE, 0, 0, NULL},
@@ -427,7 +450,8 @@ static const key ro_rotor_keys[] = {
     {"mesh", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &ro_mesh_section}};
 static const section ro_rotor_section = SECTION(ro_rotor_keys, 0, NULL);
 
-/* ---- analysis ---------------------------------------------------------------- */
+/* ---- analysis
+ * ---------------------------------------------------------------- */
 
 static const key ro_range_keys[] = {
     RO("from", ro_range_in, from, TPJB_QTY_SPEED, 0, INF, REQ),
@@ -455,7 +479,8 @@ static int ro_read_speeds(rd *r, const item *it, const key *k, void *dst) {
     }
     if (!(g.to >= g.from)) {
       size_t old = tpjb__push(r, "to");
-      st = FAIL(r, it, "must be >= from = %g rad/s, got %g rad/s", g.from, g.to);
+      st =
+          FAIL(r, it, "must be >= from = %g rad/s, got %g rad/s", g.from, g.to);
       tpjb__pop(r, old);
       return st;
     }
@@ -465,13 +490,15 @@ static int ro_read_speeds(rd *r, const item *it, const key *k, void *dst) {
     *count = n;
     return 0;
   }
-  if ((st = tpjb__want_sequence(r, it, "a list of speeds or {from, to, count}")) != 0)
+  if ((st = tpjb__want_sequence(r, it,
+                                "a list of speeds or {from, to, count}")) != 0)
     return st;
   int n = fy_node_sequence_item_count(it->v);
   if (n < 1 || n > TPJB_IO_ROTOR_MAX_SPEEDS)
     return FAIL(r, it, "expected 1 to %d speeds, got %d",
                 TPJB_IO_ROTOR_MAX_SPEEDS, n);
-  static const key sk = {"speed", tpjb__read_num, 0, 0, TPJB_QTY_SPEED, 0, INF, NULL};
+  static const key sk = {"speed", tpjb__read_num, 0, 0, TPJB_QTY_SPEED, 0, INF,
+                         NULL};
   for (int i = 0; i < n; i++) {
     item e = {fy_node_sequence_get_by_index(it->v, i), it->v};
     size_t old = tpjb__push_index(r, i + 1);
@@ -495,7 +522,8 @@ static int ro_read_positions(rd *r, const item *it, const key *k, void *dst) {
   if (n < 1 || n > TPJB_IO_ROTOR_MAX_RESPONSE)
     return FAIL(r, it, "expected 1 to %d positions, got %d",
                 TPJB_IO_ROTOR_MAX_RESPONSE, n);
-  static const key zk = {"at", tpjb__read_num, 0, 0, TPJB_QTY_LENGTH, -INF, INF, NULL};
+  static const key zk = {"at", tpjb__read_num, 0, 0, TPJB_QTY_LENGTH, -INF, INF,
+                         NULL};
   for (int i = 0; i < n; i++) {
     item e = {fy_node_sequence_get_by_index(it->v, i), it->v};
     size_t old = tpjb__push_index(r, i + 1);
@@ -512,7 +540,8 @@ static const char *const ro_run_names[] = {"static", "map", "campbell",
 static int ro_read_run(rd *r, const item *it, const key *k, void *dst) {
   struct rotor_in *ri = dst;
   (void)k;
-  int st = tpjb__want_sequence(r, it, "a list of analyses (static, map, campbell, unbalance)");
+  int st = tpjb__want_sequence(
+      r, it, "a list of analyses (static, map, campbell, unbalance)");
   if (st) return st;
   int n = fy_node_sequence_item_count(it->v);
   if (n > 8) return FAIL(r, it, "expected at most 4 analyses, got %d", n);
@@ -528,8 +557,7 @@ static int ro_read_run(rd *r, const item *it, const key *k, void *dst) {
 }
 
 static const key ro_map_keys[] = {
-    RO("from", struct rotor_in, map_from, TPJB_QTY_STIFFNESS, 0, INF,
-       LO_OPEN),
+    RO("from", struct rotor_in, map_from, TPJB_QTY_STIFFNESS, 0, INF, LO_OPEN),
     RO("to", struct rotor_in, map_to, TPJB_QTY_STIFFNESS, 0, INF, LO_OPEN),
     INT("count", struct rotor_in, map_count, 2, 1000, 0),
     INT("modes", struct rotor_in, map_modes, 1, TPJB_ROTOR_MAX_MODES, 0)};
@@ -542,13 +570,14 @@ static const key ro_analysis_keys[] = {
     {"speeds", ro_read_speeds, 0, 0, TPJB_QTY_NONE, 0, 0, NULL},
     {"unbalance_speeds", ro_read_speeds, 0, 0, TPJB_QTY_NONE, 0, 0, NULL},
     INT("modes", struct rotor_in, n_modes, 1, TPJB_ROTOR_MAX_MODES, 0),
-    {"bearing_frequency", tpjb__read_enum, offsetof(struct rotor_in, frequency), 0,
-     TPJB_QTY_NONE, 0, 0, &ro_freq_enum},
+    {"bearing_frequency", tpjb__read_enum, offsetof(struct rotor_in, frequency),
+     0, TPJB_QTY_NONE, 0, 0, &ro_freq_enum},
     {"run", ro_read_run, 0, 0, TPJB_QTY_NONE, 0, 0, NULL},
     {"response_at", ro_read_positions, 0, 0, TPJB_QTY_NONE, 0, 0, NULL},
     {"operating_range", tpjb__read_vec2, offsetof(struct rotor_in, op_range), 0,
      TPJB_QTY_SPEED, 0, INF, NULL},
-    {"critical_map", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &ro_map_section},
+    {"critical_map", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0,
+     &ro_map_section},
     INT("coefficient_speeds", struct rotor_in, coef_speeds, 0,
         TPJB_IO_ROTOR_MAX_SPEEDS, 0)};
 static int ro_analysis_finish(rd *r, const item *map, void *dst,
@@ -563,8 +592,9 @@ static int ro_analysis_finish(rd *r, const item *map, void *dst,
   ri->has_op = x != NULL;
   if (x && !(ri->op_range[1] >= ri->op_range[0])) {
     size_t old = tpjb__push(r, "operating_range");
-    int st = FAIL(r, x, "expected [min, max] with max >= min, got [%g, %g] rad/s",
-                  ri->op_range[0], ri->op_range[1]);
+    int st =
+        FAIL(r, x, "expected [min, max] with max >= min, got [%g, %g] rad/s",
+             ri->op_range[0], ri->op_range[1]);
     tpjb__pop(r, old);
     return st;
   }
@@ -579,7 +609,8 @@ static int ro_analysis_finish(rd *r, const item *map, void *dst,
   return 0;
 }
 
-/* ---- the top level ------------------------------------------------------------ */
+/* ---- the top level
+ * ------------------------------------------------------------ */
 
 int tpjb__ro_read_rotor(rd *r, const item *it, const key *k, void *dst) {
   (void)k;
@@ -593,4 +624,3 @@ int tpjb__ro_read_analysis(rd *r, const item *it, const key *k, void *dst) {
   ci->rot->has_analysis = 1;
   return tpjb__read_section(r, it, &ro_analysis_section, ci->rot);
 }
-

@@ -38,9 +38,10 @@ static int read_material(rd *r, const item *it, const key *k, void *dst) {
     tpjb_material_preset(material_names[idx], m);
     return 0;
   }
-  if ((st = tpjb__want_mapping(r, it, "a material name or a mapping of E, poisson, "
-                                "expansion, conductivity, density, "
-                                "specific_heat")))
+  if ((st = tpjb__want_mapping(r, it,
+                               "a material name or a mapping of E, poisson, "
+                               "expansion, conductivity, density, "
+                               "specific_heat")))
     return st;
   struct fy_node_pair *p = tpjb__map_pair(it->v, "preset");
   if (p) {
@@ -66,8 +67,8 @@ static const key patch_keys[] = {
     TEH("width", patch_width, TPJB_QTY_LENGTH, 0, INF, 0)};
 static const section patch_section = SECTION(patch_keys, 0, NULL);
 static const key journal_growth_keys[] = {
-    {"thermal_growth", tpjb__read_bool, offsetof(case_in, c.tehd.journal_thermal), 0,
-     TPJB_QTY_NONE, 0, 0, NULL},
+    {"thermal_growth", tpjb__read_bool,
+     offsetof(case_in, c.tehd.journal_thermal), 0, TPJB_QTY_NONE, 0, 0, NULL},
     {"centrifugal_growth", tpjb__read_bool,
      offsetof(case_in, c.tehd.journal_centrifugal), 0, TPJB_QTY_NONE, 0, 0,
      NULL},
@@ -77,8 +78,8 @@ static const key journal_growth_keys[] = {
 static const section journal_growth_section =
     SECTION(journal_growth_keys, 0, NULL);
 static const key housing_keys[] = {
-    {"thermal_growth", tpjb__read_bool, offsetof(case_in, c.tehd.housing_thermal), 0,
-     TPJB_QTY_NONE, 0, 0, NULL},
+    {"thermal_growth", tpjb__read_bool,
+     offsetof(case_in, c.tehd.housing_thermal), 0, TPJB_QTY_NONE, 0, 0, NULL},
     TEH("expansion", housing_alpha, TPJB_QTY_INVERSE_TEMPERATURE, 0, 1e-3,
         HI_OPEN)};
 static const section housing_section = SECTION(housing_keys, 0, NULL);
@@ -103,11 +104,11 @@ static const key tehd_keys[] = {
     {"pivot_patch", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &patch_section},
     TEH("sensor_depth", sensor_depth, TPJB_QTY_LENGTH, 0, INF, 0),
     TEH("tol", tol, TPJB_QTY_NONE, 0, 1, LO_OPEN | HI_OPEN),
-    {"journal", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &journal_growth_section},
+    {"journal", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0,
+     &journal_growth_section},
     {"housing", tpjb__read_map, 0, 0, TPJB_QTY_NONE, 0, 0, &housing_section},
     TEH("film_coefficient", film_coefficient, TPJB_QTY_HEAT_TRANSFER, 0, INF,
         LO_OPEN | HI_OPEN),
-    {"pivot_support", tpjb__read_enum, offsetof(case_in, c.tehd.pivot_support), 0,
-     TPJB_QTY_NONE, 0, 0, &support_enum}};
+    {"pivot_support", tpjb__read_enum, offsetof(case_in, c.tehd.pivot_support),
+     0, TPJB_QTY_NONE, 0, 0, &support_enum}};
 const section tpjb__tehd_section = SECTION(tehd_keys, 0, NULL);
-

@@ -212,7 +212,8 @@ int tpjb__apply_set(rd *r, const char *text) {
       size_t dl2 = strlen(done);
       snprintf(done + dl2, sizeof done - dl2, "[%d]", index);
       if (!next || fy_node_get_type(next) != FYNT_SEQUENCE) {
-        st = set_fail(r, text, done, "is %s, not a list", tpjb__type_name(next));
+        st =
+            set_fail(r, text, done, "is %s, not a list", tpjb__type_name(next));
         goto out;
       }
       struct fy_node *e = fy_node_sequence_get_by_index(next, index - 1);

@@ -10,8 +10,7 @@
 
 #include "schema.h"
 
-int tpjb__read_file(const char *path, char **text, size_t *len,
-                    tpjb_ctx *ctx) {
+int tpjb__read_file(const char *path, char **text, size_t *len, tpjb_ctx *ctx) {
   *text = NULL;
   *len = 0;
   FILE *f = fopen(path, "rb");
@@ -56,8 +55,6 @@ int tpjb__read_file(const char *path, char **text, size_t *len,
   *len = n;
   return TPJB_SUCCESS;
 }
-
-
 
 /* "the case is too large": the file's size (-1: unknown, more than the
  * limit) and the limit. */

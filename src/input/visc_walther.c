@@ -33,8 +33,7 @@ static const key walther_keys[] = {
      offsetof(tpjb_viscosity_params, temperature_scale), 0, TPJB_QTY_NONE, 0, 0,
      &tunit_enum},
     VIS_BARUS};
-static const section walther_section =
-    SECTION(walther_keys, 0, walther_finish);
+static const section walther_section = SECTION(walther_keys, 0, walther_finish);
 
 /* The form: fitted from (nu1, T1, nu2, T2) or given A, B; then the law's
  * rules. */

@@ -95,11 +95,8 @@ static void locate(rd *r, const item *it, char *buf, size_t size) {
 
 /* Record "LOCATION: PATH: message" (or "LOCATION: message" without a
  * path) as TPJB_ERR_INPUT. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-int
-tpjb__fail_at(rd *r, const item *it, const char *path, const char *fmt, ...) {
+int tpjb__fail_at(rd *r, const item *it, const char *path, const char *fmt,
+                  ...) {
   char loc[300], msg[700];
   va_list ap;
   va_start(ap, fmt);
@@ -190,7 +187,7 @@ int tpjb__check_alias(rd *r, const item *it) {
 /* The text of a scalar value in buf; errors for collections, nulls and
  * over-long values. `what` is the expectation in messages. */
 int tpjb__get_text(rd *r, const item *it, const char *what, char *buf,
-                    size_t size) {
+                   size_t size) {
   int st = tpjb__check_alias(r, it);
   if (st) return st;
   if (is_null(it->v) || fy_node_get_type(it->v) != FYNT_SCALAR)
@@ -226,7 +223,8 @@ int tpjb__want_sequence(rd *r, const item *it, const char *what) {
 
 /* Key text of a pair (NULL when the key is not a plain scalar). */
 static const char *key_text(struct fy_node *k, size_t *len) {
-  if (!k || fy_node_get_type(k) != FYNT_SCALAR || tpjb__is_alias(k)) return NULL;
+  if (!k || fy_node_get_type(k) != FYNT_SCALAR || tpjb__is_alias(k))
+    return NULL;
   return fy_node_get_scalar(k, len);
 }
 
@@ -412,8 +410,8 @@ static void bare_number_check(rd *r, const item *it, const key *k,
              "%s: %s: warning: the bare number %s is read as %g %s%s (a "
              "bare number is SI), far outside the usual %g to %g %s; write "
              "the unit if another was meant (e.g. '%s %s')",
-             loc, r->path, q, v, si, extra, eng_ranges[i].lo,
-             eng_ranges[i].hi, si, q, eng_ranges[i].unit);
+             loc, r->path, q, v, si, extra, eng_ranges[i].lo, eng_ranges[i].hi,
+             si, q, eng_ranges[i].unit);
     add_warning(r, "input_bare_number", pad, msg);
     return;
   }
@@ -422,7 +420,7 @@ static void bare_number_check(rd *r, const item *it, const key *k,
 /* Convert the value to SI with the key's kind (or explicit SI unit) and
  * range-check it; *si receives the SI value. */
 int tpjb__get_number(rd *r, const item *it, const key *k, const char *si_unit,
-                      int integer, double *si) {
+                     int integer, double *si) {
   char text[MAX_TEXT], what[96];
   const char *unit;
   double scale;
@@ -494,7 +492,7 @@ int tpjb__read_num(rd *r, const item *it, const key *k, void *dst) {
 /* A number in an explicit SI unit (k->aux), e.g. "1/K^2". */
 int tpjb__read_num_si(rd *r, const item *it, const key *k, void *dst) {
   return tpjb__get_number(r, it, k, (const char *)k->aux, 0,
-                    (double *)((char *)dst + k->off));
+                          (double *)((char *)dst + k->off));
 }
 
 int tpjb__read_int(rd *r, const item *it, const key *k, void *dst) {
@@ -551,7 +549,7 @@ static void join_names(const char *const *names, int n, unsigned mask,
 
 /* Index of name in names, or an error listing them. */
 int tpjb__match_name(rd *r, const item *it, const char *const *names, int n,
-                      int *idx) {
+                     int *idx) {
   char text[MAX_TEXT], list[300];
   join_names(names, n, ~0u, list, sizeof list);
   char what[340];
@@ -609,7 +607,8 @@ int tpjb__read_tag(rd *r, const item *it, const key *k, void *dst) {
 /* ---- mappings ---------------------------------------------------------- */
 
 int tpjb__read_map(rd *r, const item *it, const key *k, void *dst) {
-  return tpjb__read_section(r, it, (const section *)k->aux, (char *)dst + k->off);
+  return tpjb__read_section(r, it, (const section *)k->aux,
+                            (char *)dst + k->off);
 }
 
 int tpjb__read_variant(rd *r, const item *it, const key *k, void *dst) {
@@ -681,7 +680,8 @@ int tpjb__read_section(rd *r, const item *it, const section *sec, void *dst) {
     const char *name = key_text(kn, &len);
     item ki = {kn, kn};
     if (!name)
-      return FAIL(r, &ki, "keys must be plain names, got %s", tpjb__type_name(kn));
+      return FAIL(r, &ki, "keys must be plain names, got %s",
+                  tpjb__type_name(kn));
     int idx = -1;
     for (int i = 0; i < sec->n; i++)
       if (len == strlen(sec->keys[i].name) &&
@@ -753,13 +753,13 @@ int tpjb__read_section(rd *r, const item *it, const section *sec, void *dst) {
 
 /* Value item of key `name` in a section's vals (NULL when absent). */
 const item *tpjb__val_of(const section *sec, const item *vals,
-                          const char *name) {
+                         const char *name) {
   for (int i = 0; i < sec->n; i++)
     if (!strcmp(sec->keys[i].name, name)) return vals[i].k ? &vals[i] : NULL;
   return NULL;
 }
 /* ======================================================================
- * Assembly and the library check
+ * Library messages located at the key they name
  * ====================================================================== */
 
 /* The deepest node of the document on a message's key path

@@ -66,7 +66,7 @@ typedef struct {
 #define UR(f, i, c) ((f)->ur[(size_t)(i) * UR_COLS + (c)])
 #define MAP(f, i, c) ((f)->map[(size_t)(i) * (1 + (f)->map_modes) + (c)])
 
-/* Colour indices of map 0 (plot.c): 1 black, 2 blue, 3 orange, 4 green,
+/* Colour indices of map 0 (pic.c): 1 black, 2 blue, 3 orange, 4 green,
  * 5 red, 9 grey; 15 is redefined for translucent fills. */
 enum { C_BLACK = 1, C_BLUE = 2, C_ORANGE = 3, C_GREEN = 4, C_RED = 5,
        C_PURPLE = 6, C_BROWN = 7, C_GREY = 9, C_FILL = 15 };
