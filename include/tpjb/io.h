@@ -1,7 +1,10 @@
 /* tpjb io: reading cases (YAML + units), built-in cases, writing results.
- * docs/user/. This layer and the sweep above it (tpjb/sweep.h: its
- * plan's section, its records) are the only ones that open files or
- * parse text.
+ * docs/user/. The umbrella header of the layers that open files or parse
+ * text (docs/dev/code.md "Layers"): src/input (case reading, units,
+ * built-in cases), src/output (the writers, the results folder) and
+ * src/plot (figures, report); each section below names the folder that
+ * implements it. The drivers above (tpjb/analysis.h) and the sweep
+ * (tpjb/sweep.h: its plan's section, its records) also read and write.
  *
  * Input errors are recorded in the context as TPJB_ERR_INPUT with the
  * message "FILE:LINE:COL: key.path: what was expected, got what";
@@ -19,6 +22,8 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* ---- Input (src/input) --------------------------------------------------- */
 
 /* Read a case. `source` is a file path or the name of a built-in case
  * (tried first when no file of that name exists). `sets` are n_sets
@@ -74,7 +79,7 @@ void tpjb_units_destroy(tpjb_units **u);
 int tpjb_units_convert(tpjb_units *u, const char *text, tpjb_quantity kind,
                        double *si, tpjb_ctx *ctx);
 
-/* ---- Output ------------------------------------------------------------ */
+/* ---- Output (src/output) ------------------------------------------------ */
 
 /* Write `size` bytes to `path` whole or not at all (temporary name in the
  * same folder, fsync, rename). */
@@ -116,7 +121,7 @@ int tpjb_io_write_results(const char *dir, const tpjb_case *c,
                           const tpjb_bearing *b, const tpjb_bearing_result *r,
                           tpjb_ctx *ctx);
 
-/* ---- Dynamic coefficients and stability (output_coeffs.c) -------------- */
+/* ---- Dynamic coefficients and stability (src/output/output_coeffs.c) --- */
 
 /* One operating point of `tpjb coeffs`: the equilibrium, the full matrices
  * and the reduced coefficients at n_red whirl frequencies (all borrowed). */
@@ -203,7 +208,7 @@ void tpjb_io_stability_print(FILE *out, const tpjb_io_stability *d);
 int tpjb_io_write_stability(const char *dir, const tpjb_io_stability *d,
                             tpjb_ctx *ctx);
 
-/* ---- What engineers look at: plots, VTK, report, HDF5 (issue 6) --------
+/* ---- What engineers look at: plots, VTK, report, HDF5 (src/plot, src/output)
  * docs/user/output.md describes every file. */
 
 /* Output options of a case (`output:` section; --plots etc. override). */
@@ -247,7 +252,7 @@ int tpjb_io_write_hdf5(const char *dir, const tpjb_case *c,
                        const tpjb_bearing *b, const tpjb_bearing_result *r,
                        tpjb_ctx *ctx);
 
-/* ---- Rotor cases (rotor_schema.inc, rotor_output.c; issue 7) ----------
+/* ---- Rotor cases (src/input/schema_rotor.c, src/output/rotor_output.c) -
  * A case with a `rotor:` section (and optionally `analysis:`); its
  * bearings are tpjb bearing cases (rotor.bearings[i].case), constant
  * coefficients, tables or rigid. docs/user/input.md "Rotor cases". */

@@ -1,7 +1,7 @@
 /* tpjb bearing: case defaults and the library-level consistency check
  * (overview.md §1, §6; docs/user/input.md key paths in the messages).
  *
- * The reader (src/io/case_read.c) range-checks every value where it reads
+ * The reader (src/input) range-checks every value where it reads
  * it; tpjb_case_check is the check of a whole case as the library sees
  * it, for cases read from a file and cases built in code alike. Pads are
  * numbered from 1 in messages: "bearing.pads[2].arc: ...". */

@@ -1,11 +1,11 @@
 # Sweeps (sweep.h): the plan, the folder's records, the runner on OpenMP
 # threads, the table; above analysis (docs/dev/code.md "Layers"). The io
 # internals it shares (case parsing with overrides, the results folder,
-# JSON numbers, the sweep table of the plots and sweep.h5) are io's private
-# headers.
+# JSON numbers, the sweep table of the plots and sweep.h5) are the private headers of
+# src/input and src/output.
 tpjb_module(sweep SOURCES plan.c records.c table.c runner.c
             DEPS tpjb_analysis PkgConfig::FYAML PkgConfig::JANSSON)
-target_include_directories(tpjb_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+target_include_directories(tpjb_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src)
 if(OpenMP_C_FOUND)
   target_compile_definitions(tpjb_sweep PRIVATE TPJB_HAVE_OPENMP=1)
   target_link_libraries(tpjb_sweep PUBLIC OpenMP::OpenMP_C)

@@ -17,8 +17,8 @@
 
 #include <libfyaml.h>
 
-#include "io_impl.h"
-#include "post_impl.h"
+#include "input/input_impl.h"
+#include "output/output_impl.h"
 #include "sweep_impl.h"
 
 #define MAX_VALUES 100000

@@ -13,8 +13,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "io_impl.h"
-#include "post_impl.h"
+#include "input/input_impl.h"
+#include "output/output_impl.h"
 #include "sweep_impl.h"
 
 #define RAD2DEG (180.0 / TPJB_PI)

@@ -10,9 +10,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "post_impl.h"
+#include "output/output_impl.h"
 #include "sweep_impl.h"
-#include "sweep_table.h"
+#include "output/sweep_table.h"
 
 #define N_COLS tpjb__sweep_n_cols
 #define N_PAD_COLS tpjb__sweep_n_pad_cols

@@ -1,11 +1,11 @@
-/* Unit conversion (src/io/units.c): SI values of the units engineers type
+/* Unit conversion (src/input/units.c): SI values of the units engineers type
  * and the three UDUNITS-2 traps (docs/user/input.md):
  *   1. Hz and rps are revolutions per second for a rotational speed
  *      ("11 Hz" = 69.115 rad/s, not 11), rpm revolutions per minute;
  *   2. "deg" is known (an alias added to UDUNITS-2);
  *   3. degC and degF are offset units: "40 degC" = 313.15 K (never the
  *      expression "40 K @ 6.8" UDUNITS-2 makes of the whole text). */
-#include "io/io_impl.h"
+#include "input/input_impl.h"
 #include "test.h"
 
 static tpjb_units *U;
