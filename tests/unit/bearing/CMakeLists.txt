@@ -1,2 +1,5 @@
 # tests for unit/bearing
 tpjb_test(test_warnings SOURCES test_warnings.c LABELS unit)
+# the film-pad heat exchange by SPGMR against the hand-written GMRES's answer
+tpjb_test(test_tehd_interface SOURCES test_tehd_interface.c LABELS unit
+          ARGS ${CMAKE_CURRENT_SOURCE_DIR}/tehd_interface.txt)
