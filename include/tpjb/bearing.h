@@ -9,6 +9,7 @@
 #include "tpjb/core.h"
 #include "tpjb/energy.h"
 #include "tpjb/solid.h"
+#include "tpjb/supply.h"
 #include "tpjb/film.h"
 #include "tpjb/lubricant.h"
 #include "tpjb/pad.h"
@@ -66,7 +67,7 @@ typedef struct {
 /* Film energy equation and inlet mixing (THD, overview.md §4-§5; read and
  * checked now, used from the THD level on). */
 /* tpjb_energy_form: energy.h */
-typedef enum { TPJB_MIXING_SUPPLY_FLOW = 0, TPJB_MIXING_PLANT, TPJB_MIXING_CARRY_OVER } tpjb_mixing_form;
+/* tpjb_mixing_form: supply.h */
 
 typedef struct {
   tpjb_level level;
@@ -85,6 +86,35 @@ typedef struct {
                            even nz) and mirror; 0: always the whole length */
 } tpjb_mesh_params;
 
+/* Tolerances and limits of the THD/TEHD outer iteration (thd.md §1.2-1.3,
+ * §3; tehd.md §1, §3), defaults of tpjb_thermal_params_default. */
+typedef struct {
+  int hold_after;         /* outer iterations before a pad lifting off is
+                             held (thd.md §1.3), >= 1: 30 */
+  double hold_load;       /* lifting off: film force below this share of the
+                             most loaded pad's, [0, 1): 0.01 */
+  int pin_flips;          /* changes of side that pin a cell cavitated
+                             (thd.md §1.2), >= 1: 4 */
+  double relax_min;       /* bounds of Aitken's factor (thd.md §3), */
+  double relax_max;       /* 0 < relax_min <= relax_max: 0.05, 2 */
+  double stage_tol;       /* TEHD: the pads conduct once max |dT| of the THD
+                             film <= stage_tol x its rise, (0, 1): 0.01 */
+  int stage_max_iter;     /* ... or after this many outer iterations,
+                             >= 1: 20 */
+  double step_closing;    /* TEHD: a step closes at most this share of the
+                             thinnest film, (0, 1]: 0.5 */
+  double contact_fraction;/* TEHD runaway: h_min below this share of C_b is
+                             metal contact (tehd.md §4), [0, 1): 0.01 */
+  double iface_tol;       /* film-pad heat exchange (SPGMR): relative
+                             residual, (0, 1): 1e-10 */
+  int iface_max_iter;     /* ... Krylov iterations in all, >= 1: 300 */
+  int iface_restart;      /* ... restart length, >= 1: 30 */
+} tpjb_thermal_params;
+
+void tpjb_thermal_params_default(tpjb_thermal_params *p);
+/* TPJB_ERR_INPUT naming the first field out of its range. */
+int tpjb_thermal_params_check(const tpjb_thermal_params *p, tpjb_ctx *ctx);
+
 /* Equilibrium solver controls (documented defaults in docs/theory). */
 typedef struct {
   double tol;           /* residual: max |R_k| / force scale, 1e-9 */
@@ -99,6 +129,7 @@ typedef struct {
                            1e-5 (paper 001's global relative error) */
   int thd_max_iter;     /* outer iterations, 200 */
   double thd_relax;     /* under-relaxation of T, (0, 1], 1 */
+  tpjb_thermal_params thermal; /* the outer iteration's limits */
 } tpjb_solver_params;
 
 /* TEHD (overview.md §6-§7, docs/theory/tehd.md): the pads' 3D finite-element
@@ -398,14 +429,21 @@ double tpjb_bearing_pad_face_temperature(const tpjb_bearing *b, int pad,
                                          int c);
 
 /* State access for the analyses built on an equilibrium (dynamic
- * coefficients, transients): the pads, the film degrees of freedom each
- * pad sees at the current state, and the film conditions of its
- * evaluations. tpjb_pad_evaluate(tpjb_bearing_pad(b, i), q, ...) with
- * these reproduces the last solve (the same grid, warm cavitated set, and
- * from the THD level on the frozen temperature field). Pads of a
- * z-symmetric case hold the half z >= 0 (tpjb_bearing_half). */
+ * coefficients, transients): the pads (read-only views: parameters, film,
+ * fields, statistics), the film degrees of freedom each pad sees at the
+ * current state, and the film conditions of its evaluations.
+ * tpjb_bearing_pad_evaluate(b, i, q, ...) at these reproduces the last
+ * solve (the same grid, warm cavitated set, and from the THD level on the
+ * frozen temperature field). Pads of a z-symmetric case hold the half
+ * z >= 0 (tpjb_bearing_half). */
 int tpjb_bearing_n_pads(const tpjb_bearing *b);
-tpjb_pad *tpjb_bearing_pad(tpjb_bearing *b, int pad);
+const tpjb_pad *tpjb_bearing_pad(const tpjb_bearing *b, int pad);
+/* Evaluate pad `pad` at state q with rates qdot (NULL = at rest) under the
+ * bearing's film conditions (tpjb_bearing_pad_conditions): tpjb_pad_evaluate
+ * on the bearing's own pad, whose warm start (cavitated set) it moves. */
+int tpjb_bearing_pad_evaluate(tpjb_bearing *b, int pad, const double *q,
+                              const double *qdot, unsigned what, unsigned mask,
+                              tpjb_pad_eval *out, tpjb_ctx *ctx);
 int tpjb_bearing_half(const tpjb_bearing *b);
 void tpjb_bearing_pad_state(const tpjb_bearing *b, int pad,
                             double q[TPJB_Q_COUNT]);

@@ -167,7 +167,14 @@ int tpjb_energy_commit(tpjb_energy *e, const tpjb_energy_flow *flow,
 
 /* Borrowed temperature field (K), index k + ny (i + nx j). */
 const double *tpjb_energy_temperature(const tpjb_energy *e);
-double *tpjb_energy_temperature_mut(tpjb_energy *e);
+/* Replace the temperature field by T (K, copied; same layout), e.g. a
+ * predicted start; the properties are not updated (call
+ * tpjb_energy_update_props). TPJB_ERR_INPUT for a NULL argument. */
+int tpjb_energy_set_temperature(tpjb_energy *e, const double *T,
+                                tpjb_ctx *ctx);
+/* Relaxation by the caller (after a commit with bc.relax <= 0):
+ * T <- T + omega (T_solved - T) over the whole field (thd.md, Aitken). */
+void tpjb_energy_relax(tpjb_energy *e, double omega);
 /* The solved (unrelaxed) field of the last commit, same layout. */
 const double *tpjb_energy_solved(const tpjb_energy *e);
 size_t tpjb_energy_size(const tpjb_energy *e); /* nx nz ny */

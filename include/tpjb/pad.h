@@ -126,8 +126,25 @@ void tpjb_pad_set_deformation(tpjb_pad *p, const double *w);
 /* The flow of the last evaluation for the energy equation (views valid
  * until the next evaluation). */
 void tpjb_pad_flow(tpjb_pad *p, tpjb_energy_flow *flow);
-/* The pad's Reynolds solver (borrowed; e.g. for tpjb_reynolds_predict). */
-tpjb_reynolds *tpjb_pad_reynolds(tpjb_pad *p);
+/* Couette coefficient cx = rho U (h - F1/F0) of the last evaluation on
+ * the x-faces ((nx+1) nz, kg/(m s); reynolds.h), borrowed. */
+const double *tpjb_pad_couette(const tpjb_pad *p);
+/* Cavitation flags (1 = p held at p_cav) and pins (1 = held by
+ * tpjb_pad_pin_cavitated or tpjb_pad_freeze_cavitation) of the cells
+ * (nx nz) after the last evaluation, borrowed (reynolds.h). */
+const unsigned char *tpjb_pad_cavitated(const tpjb_pad *p);
+const unsigned char *tpjb_pad_pinned(const tpjb_pad *p);
+/* A hint for the next evaluation only: the cells with p_pred < p_cav
+ * (Pa, nx nz; e.g. a coarser grid's cavitated set) join the starting
+ * cavitated set (tpjb_reynolds_predict). */
+void tpjb_pad_predict_pressure(tpjb_pad *p, const double *p_pred,
+                               double p_cav);
+/* Outer iterations (THD, TEHD; docs/theory/reynolds.md §3.8, thd.md
+ * §1.2-1.3): hold cell c cavitated in every later evaluation; hold the
+ * whole set of the last evaluation (frozen); release every pin. */
+int tpjb_pad_pin_cavitated(tpjb_pad *p, int cell, tpjb_ctx *ctx);
+int tpjb_pad_freeze_cavitation(tpjb_pad *p, tpjb_ctx *ctx);
+void tpjb_pad_unpin_all(tpjb_pad *p);
 
 /* Before the next evaluation at q_jac + dq (q_jac: the state of the last
  * evaluation with TPJB_PAD_JACOBIAN), predict its cavitated set from the

@@ -187,13 +187,14 @@ void tpjb_reynolds_destroy(tpjb_reynolds **r);
 
 const tpjb_reynolds_grid *tpjb_reynolds_grid_of(const tpjb_reynolds *r);
 
-/* Coefficient arrays owned by the solver, written by the caller before a
- * solve: kx and cx on x-faces ((nx+1) nz; when periodic, face nx must equal
- * face 0), kz on z-faces (nx (nz+1)), s on cells (nx nz). Initialized to 0. */
-double *tpjb_reynolds_kx(tpjb_reynolds *r);
-double *tpjb_reynolds_kz(tpjb_reynolds *r);
-double *tpjb_reynolds_cx(tpjb_reynolds *r);
-double *tpjb_reynolds_s(tpjb_reynolds *r);
+/* The coefficients of the next solves (copied; inputs, not changed):
+ * kx and cx on x-faces ((nx+1) nz; when periodic, face nx must equal
+ * face 0), kz on z-faces (nx (nz+1)), s on cells (nx nz); units of the
+ * equation above. NULL: all 0 (no Couette flow, no squeeze). Until the
+ * first call every coefficient is 0. TPJB_ERR_INPUT for a NULL solver. */
+int tpjb_reynolds_set_coefficients(tpjb_reynolds *r, const double *kx,
+                                   const double *kz, const double *cx,
+                                   const double *s, tpjb_ctx *ctx);
 
 /* Solve the complementarity problem with the current coefficients.
  * Returns TPJB_SUCCESS, TPJB_ERR_SINGULAR (a coefficient <= 0 or a failed

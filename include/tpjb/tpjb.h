@@ -6,6 +6,7 @@
 #include "tpjb/film.h"
 #include "tpjb/reynolds.h"
 #include "tpjb/energy.h"
+#include "tpjb/supply.h"
 #include "tpjb/solid.h"
 #include "tpjb/pivot.h"
 #include "tpjb/pad.h"

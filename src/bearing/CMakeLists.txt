@@ -1,1 +1,1 @@
-tpjb_module(bearing SOURCES case.c layout.c equilibrium.c thd.c warnings.c DEPS tpjb_pad tpjb_solid tpjb_lapacke)
+tpjb_module(bearing SOURCES case.c layout.c equilibrium.c solve.c thd.c thd_tehd.c thd_relax.c warnings.c DEPS tpjb_pad tpjb_solid tpjb_supply tpjb_lapacke tpjb_sundials)

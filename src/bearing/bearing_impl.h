@@ -6,7 +6,7 @@
 
 struct tpjb__thd;
 
-/* equilibrium.c */
+/* equilibrium.c: the mechanical equilibrium */
 struct tpjb__thd **tpjb__bearing_thd_slot(tpjb_bearing *b);
 const tpjb_lubricant *tpjb__bearing_lubricant(const tpjb_bearing *b);
 tpjb_ctx *tpjb__bearing_ctx(const tpjb_bearing *b); /* the creating one */
@@ -17,7 +17,15 @@ int tpjb__bearing_hold_pad(tpjb_bearing *b, int i, int hold);
 int tpjb__bearing_solve_mech(tpjb_bearing *b, tpjb_ctx *ctx,
                              tpjb_bearing_result *res);
 
-/* thd.c: the coupled Reynolds-energy iteration (overview.md §4-§5) */
+/* The bearing's own pad i (mutable: for the bearing module's files). */
+tpjb_pad *tpjb__bearing_pad(tpjb_bearing *b, int i);
+/* The destructor of the thermal client's state in the slot, called by
+ * tpjb_bearing_destroy (the mechanical layer knows no thermal code). */
+void tpjb__bearing_set_thd_destroy(tpjb_bearing *b,
+                                   void (*destroy)(tpjb_bearing *));
+
+/* thd.c: the coupled Reynolds-energy iteration (overview.md §4-§5), a
+ * client of tpjb__bearing_solve_mech; called by solve.c's dispatch */
 int tpjb__thd_solve(tpjb_bearing *b, tpjb_ctx *ctx, tpjb_bearing_result *res);
 void tpjb__thd_destroy(tpjb_bearing *b);
 

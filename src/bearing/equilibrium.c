@@ -71,6 +71,7 @@ struct tpjb_bearing {
   lapack_int lslwork;
   int rank;
   struct tpjb__thd *thd;             /* THD state (thd.c), NULL for HD */
+  void (*thd_destroy)(tpjb_bearing *); /* its destructor (set by thd.c) */
   /* unloaded pads and the robust path (E3, E4) */
   double force_scale;                /* Fs of build_map (residual scale) */
   double *wh;                        /* film thickness at the points of the
@@ -88,6 +89,10 @@ struct tpjb_bearing {
 };
 
 struct tpjb__thd **tpjb__bearing_thd_slot(tpjb_bearing *b) { return &b->thd; }
+void tpjb__bearing_set_thd_destroy(tpjb_bearing *b,
+                                   void (*destroy)(tpjb_bearing *)) {
+  b->thd_destroy = destroy;
+}
 tpjb_ctx *tpjb__bearing_ctx(const tpjb_bearing *b) { return b->ctx; }
 const tpjb_lubricant *tpjb__bearing_lubricant(const tpjb_bearing *b) {
   return b->lub;
@@ -96,7 +101,7 @@ const tpjb_lubricant *tpjb__bearing_lubricant(const tpjb_bearing *b) {
 void tpjb_bearing_destroy(tpjb_bearing **b) {
   if (!b || !*b) return;
   tpjb_bearing *B = *b;
-  tpjb__thd_destroy(B);
+  if (B->thd_destroy) B->thd_destroy(B); /* the thermal client's state */
   for (int i = 0; i < B->n_pads; i++) tpjb_pad_destroy(&B->pads[i]);
   tpjb_lubricant_destroy(&B->lub);
   tpjb_free(B->ctx, B->lswork);
@@ -430,7 +435,7 @@ static void tilt_range(tpjb_bearing *B, int i, double *lo, double *d0,
   if (B->c.model.level != TPJB_LEVEL_HD && B->evaluated[i]) {
     tpjb_energy_flow fl;
     tpjb_pad_flow(B->pads[i], &fl);
-    const double *cx = tpjb_reynolds_cx(tpjb_pad_reynolds(B->pads[i]));
+    const double *cx = tpjb_pad_couette(B->pads[i]);
     const int n = tpjb_film_points(f, TPJB_AT_XFACES);
     double *ww = B->wh + B->n_wh;
     for (int m = 0; m < n; m++) ww[m] = cx[m] / fl.hx[m];
@@ -1981,7 +1986,7 @@ static void sequence_from_coarse(tpjb_bearing *B, tpjb_ctx *ctx) {
   tpjb_bearing_result *rc = tpjb_malloc(ctx, sizeof *rc);
   if (!rc) return;
   if (tpjb_bearing_create(&cc, ctx, &Bc) == 0 &&
-      tpjb_bearing_solve_static(Bc, ctx, rc) == 0 && Bc->half == B->half) {
+      tpjb__bearing_solve_mech(Bc, ctx, rc) == 0 && Bc->half == B->half) {
     B->seq_factorizations = rc->factorizations; /* counted in the stats */
     B->journal[0] = Bc->journal[0];
     B->journal[1] = Bc->journal[1];
@@ -2013,7 +2018,7 @@ static void sequence_from_coarse(tpjb_bearing *B, tpjb_ctx *ctx) {
     for (int i = 0; i < B->n_pads; i++) {
       const tpjb_film *ff = tpjb_pad_film(B->pads[i]);
       const tpjb_film *fc = tpjb_pad_film(Bc->pads[i]);
-      const unsigned char *cav = tpjb_reynolds_cavitated(tpjb_pad_reynolds(Bc->pads[i]));
+      const unsigned char *cav = tpjb_pad_cavitated(Bc->pads[i]);
       int nxf, nzf, nxc, nzc;
       tpjb_film_size(ff, &nxf, &nzf);
       tpjb_film_size(fc, &nxc, &nzc);
@@ -2027,7 +2032,7 @@ static void sequence_from_coarse(tpjb_bearing *B, tpjb_ctx *ctx) {
           pp[k + nxf * j] = cav[kc + nxc * jc] ? c->model.p_cav - 1.0 : INFINITY;
         }
       }
-      tpjb_reynolds_predict(tpjb_pad_reynolds(B->pads[i]), pp, c->model.p_cav);
+      tpjb_pad_predict_pressure(B->pads[i], pp, c->model.p_cav);
       tpjb_free(ctx, pp);
     }
   }
@@ -2169,12 +2174,6 @@ static int load_in_cone(const tpjb_bearing *B, tpjb_ctx *ctx) {
                     "%s (%s); the load [%.4g, %.4g] N (at %.4g deg) "
                     "is %.4g N away from any such force",
                     why, shape, set, W[0], W[1], deg_of(phi), d);
-}
-
-int tpjb_bearing_solve_static(tpjb_bearing *B, tpjb_ctx *ctx,
-                              tpjb_bearing_result *res) {
-  if (B->c.model.level >= TPJB_LEVEL_THD) return tpjb__thd_solve(B, ctx, res);
-  return tpjb__bearing_solve_mech(B, ctx, res);
 }
 
 /* The mechanical equilibrium with the pads' current film properties
@@ -2352,7 +2351,10 @@ const tpjb_film *tpjb_bearing_pad_film(const tpjb_bearing *b, int pad) {
 }
 
 int tpjb_bearing_n_pads(const tpjb_bearing *b) { return b->n_pads; }
-tpjb_pad *tpjb_bearing_pad(tpjb_bearing *b, int pad) {
+const tpjb_pad *tpjb_bearing_pad(const tpjb_bearing *b, int pad) {
+  return pad >= 0 && pad < b->n_pads ? b->pads[pad] : NULL;
+}
+tpjb_pad *tpjb__bearing_pad(tpjb_bearing *b, int pad) {
   return pad >= 0 && pad < b->n_pads ? b->pads[pad] : NULL;
 }
 int tpjb_bearing_half(const tpjb_bearing *b) { return b->half; }

@@ -84,14 +84,13 @@ int tpjb_dyncoef_compute(tpjb_bearing *b, const tpjb_dyncoef_params *p,
       if (pp->pitch_free) m |= 1u << TPJB_Q_PITCH;
     }
     masks[i] = m;
-    tpjb_pad *pad = tpjb_bearing_pad(b, i);
+    const tpjb_pad *pad = tpjb_bearing_pad(b, i);
     double q[TPJB_Q_COUNT];
-    tpjb_pad_conditions cond;
     tpjb_bearing_pad_state(b, i, q);
-    tpjb_bearing_pad_conditions(b, i, &cond);
     fact0 += tpjb_pad_reynolds_stats(pad)->factorizations;
-    int st = tpjb_pad_evaluate(pad, q, NULL, &cond,
-                               TPJB_PAD_JACOBIAN | TPJB_PAD_DAMPING, m, &ev, ctx);
+    int st = tpjb_bearing_pad_evaluate(b, i, q, NULL,
+                                       TPJB_PAD_JACOBIAN | TPJB_PAD_DAMPING, m,
+                                       &ev, ctx);
     fact1 += tpjb_pad_reynolds_stats(pad)->factorizations;
     if (st < 0) {
       char msg[1024];

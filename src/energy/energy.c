@@ -108,7 +108,18 @@ const double *tpjb_energy_solved(const tpjb_energy *e) { return e->Tn; }
 size_t tpjb_energy_size(const tpjb_energy *e) {
   return (size_t)e->nc * (size_t)e->ny;
 }
-double *tpjb_energy_temperature_mut(tpjb_energy *e) { return e->T; }
+int tpjb_energy_set_temperature(tpjb_energy *e, const double *T,
+                                tpjb_ctx *ctx) {
+  if (!e || !T)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "energy: NULL argument");
+  const size_t nl = tpjb_energy_size(e);
+  memcpy(e->T, T, nl * sizeof(double));
+  return TPJB_SUCCESS;
+}
+void tpjb_energy_relax(tpjb_energy *e, double omega) {
+  const size_t nl = tpjb_energy_size(e);
+  for (size_t m = 0; m < nl; m++) e->T[m] += omega * (e->Tn[m] - e->T[m]);
+}
 
 /* Neighbour of slice unknown n = k + ny i in a slot, or -1. */
 static int neighbour(const tpjb_energy *E, int n, int slot) {

@@ -19,6 +19,7 @@ struct tpjb_pad {
   double R, L, dA;
   double *hc, *hx, *hz; /* thickness at cells, x-faces, z-faces */
   double *rate;         /* dh/dt at cells */
+  double *kx, *kz, *cx, *s; /* Reynolds coefficients of the last evaluation */
   double *dkx, *dkz, *dcx, *ds, *dp; /* sensitivity work */
   double *qz;           /* z-face mass flux per width (side flows) */
   double *qx;           /* x-face mass flux per width (energy) */
@@ -59,7 +60,8 @@ void tpjb_pad_destroy(tpjb_pad **p) {
   tpjb_pad *P = *p;
   tpjb_film_destroy(&P->film);
   tpjb_reynolds_destroy(&P->rey);
-  double *arrays[] = {P->hc,  P->hx,     P->hz,    P->rate,
+  double *arrays[] = {P->hc,  P->hx,     P->hz,    P->rate, P->kx, P->kz,
+                      P->cx, P->s,
                       P->dkx, P->dkz,    P->dcx,   P->ds,
                       P->dp,  P->p_base,  P->dpcol,
                       P->p_pred, P->qz, P->qx, P->sx, P->fill, P->wc, P->wx, P->wz};
@@ -118,6 +120,10 @@ int tpjb_pad_create_half(const tpjb_pad_params *pp, double R, double L,
   P->hx = tpjb_malloc(ctx, sizeof(double) * nfx);
   P->hz = tpjb_malloc(ctx, sizeof(double) * nfz);
   P->rate = tpjb_calloc(ctx, nc, sizeof(double));
+  P->kx = tpjb_calloc(ctx, nfx, sizeof(double));
+  P->kz = tpjb_calloc(ctx, nfz, sizeof(double));
+  P->cx = tpjb_calloc(ctx, nfx, sizeof(double));
+  P->s = tpjb_calloc(ctx, nc, sizeof(double));
   P->dkx = tpjb_malloc(ctx, sizeof(double) * nfx);
   P->dkz = tpjb_malloc(ctx, sizeof(double) * nfz);
   P->dcx = tpjb_malloc(ctx, sizeof(double) * nfx);
@@ -133,7 +139,8 @@ int tpjb_pad_create_half(const tpjb_pad_params *pp, double R, double L,
   P->wc = tpjb_calloc(ctx, nc, sizeof(double));
   P->wx = tpjb_calloc(ctx, nfx, sizeof(double));
   P->wz = tpjb_calloc(ctx, nfz, sizeof(double));
-  if (!P->hc || !P->hx || !P->hz || !P->rate || !P->dkx || !P->dkz ||
+  if (!P->hc || !P->hx || !P->hz || !P->rate || !P->kx || !P->kz ||
+      !P->cx || !P->s || !P->dkx || !P->dkz ||
       !P->dcx || !P->ds || !P->dp || !P->p_base || !P->dpcol ||
       !P->p_pred || !P->qz || !P->qx || !P->sx || !P->fill || !P->wc || !P->wx || !P->wz) {
     st = TPJB_ERR_NOMEM;
@@ -156,7 +163,24 @@ const double *tpjb_pad_thickness(const tpjb_pad *p) { return p->hc; }
 const tpjb_reynolds_stats *tpjb_pad_reynolds_stats(const tpjb_pad *p) {
   return tpjb_reynolds_stats_of(p->rey);
 }
-tpjb_reynolds *tpjb_pad_reynolds(tpjb_pad *p) { return p->rey; }
+const double *tpjb_pad_couette(const tpjb_pad *p) { return p->cx; }
+const unsigned char *tpjb_pad_cavitated(const tpjb_pad *p) {
+  return tpjb_reynolds_cavitated(p->rey);
+}
+const unsigned char *tpjb_pad_pinned(const tpjb_pad *p) {
+  return tpjb_reynolds_pinned(p->rey);
+}
+void tpjb_pad_predict_pressure(tpjb_pad *p, const double *p_pred,
+                               double p_cav) {
+  tpjb_reynolds_predict(p->rey, p_pred, p_cav);
+}
+int tpjb_pad_pin_cavitated(tpjb_pad *p, int cell, tpjb_ctx *ctx) {
+  return tpjb_reynolds_pin_cavitated(p->rey, cell, ctx);
+}
+int tpjb_pad_freeze_cavitation(tpjb_pad *p, tpjb_ctx *ctx) {
+  return tpjb_reynolds_freeze_set(p->rey, ctx);
+}
+void tpjb_pad_unpin_all(tpjb_pad *p) { tpjb_reynolds_unpin_all(p->rey); }
 
 void tpjb_pad_set_deformation(tpjb_pad *P, const double *w) {
   const int nx = P->nx, nz = P->nz;
@@ -286,8 +310,7 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
       }
     }
   }
-  double *kx = tpjb_reynolds_kx(P->rey), *kz = tpjb_reynolds_kz(P->rey);
-  double *cx = tpjb_reynolds_cx(P->rey), *s = tpjb_reynolds_s(P->rey);
+  double *kx = P->kx, *kz = P->kz, *cx = P->cx, *s = P->s;
   const tpjb_energy_props *pr = P->props;
   if (pr) { /* THD: rho F2 = rho a2 h^3, rho U (h - F1/F0) = rho U b h */
     for (int m = 0; m < nfx; m++) {
@@ -317,6 +340,8 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
   } else {
     memset(s, 0, sizeof(double) * (size_t)nc);
   }
+  st = tpjb_reynolds_set_coefficients(P->rey, kx, kz, cx, s, ctx);
+  if (st < 0) return st;
   tpjb_reynolds_bc bc;
   tpjb_reynolds_bc_default(&bc);
   bc.p_lead = P->pp.p_lead;

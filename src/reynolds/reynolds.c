@@ -402,17 +402,23 @@ nomem:
 const tpjb_reynolds_grid *tpjb_reynolds_grid_of(const tpjb_reynolds *r) {
   return r ? &r->grid : NULL;
 }
-double *tpjb_reynolds_kx(tpjb_reynolds *r) {
-  return r ? r->kx : NULL;
-}
-double *tpjb_reynolds_kz(tpjb_reynolds *r) {
-  return r ? r->kz : NULL;
-}
-double *tpjb_reynolds_cx(tpjb_reynolds *r) {
-  return r ? r->cx : NULL;
-}
-double *tpjb_reynolds_s(tpjb_reynolds *r) {
-  return r ? r->s : NULL;
+int tpjb_reynolds_set_coefficients(tpjb_reynolds *r, const double *kx,
+                                   const double *kz, const double *cx,
+                                   const double *s, tpjb_ctx *ctx) {
+  if (!r)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
+  const size_t nx = (size_t)r->grid.nx, nz = (size_t)r->grid.nz;
+  const size_t nfx = (nx + 1) * nz, nfz = nx * (nz + 1), nc = nx * nz;
+  /* copied: the solver owns its matrix data (docs/dev/code.md rule 7) */
+  if (kx) memcpy(r->kx, kx, sizeof(double) * nfx);
+  else memset(r->kx, 0, sizeof(double) * nfx);
+  if (kz) memcpy(r->kz, kz, sizeof(double) * nfz);
+  else memset(r->kz, 0, sizeof(double) * nfz);
+  if (cx) memcpy(r->cx, cx, sizeof(double) * nfx);
+  else memset(r->cx, 0, sizeof(double) * nfx);
+  if (s) memcpy(r->s, s, sizeof(double) * nc);
+  else memset(r->s, 0, sizeof(double) * nc);
+  return TPJB_SUCCESS;
 }
 const double *tpjb_reynolds_pressure(const tpjb_reynolds *r) {
   return r ? r->p : NULL;

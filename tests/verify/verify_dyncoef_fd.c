@@ -57,15 +57,13 @@ static int forces(tpjb_bearing *b, const tpjb_dyncoef_full *f, int s, double dq,
   for (int r = 0; r < f->n; r++) F[r] = 0.0;
   for (int i = 0; i < np; i++) {
     double q[TPJB_Q_COUNT], qd[TPJB_Q_COUNT] = {0};
-    tpjb_pad_conditions cond;
     tpjb_bearing_pad_state(b, i, q);
-    tpjb_bearing_pad_conditions(b, i, &cond);
     if (f->pad[s] < 0 || f->pad[s] == i) {
       q[film_q(f->kind[s])] += dq;
       qd[film_q(f->kind[s])] += dv;
     }
     tpjb_pad_eval ev;
-    int st = tpjb_pad_evaluate(tpjb_bearing_pad(b, i), q, qd, &cond, 0, 0, &ev, ctx);
+    int st = tpjb_bearing_pad_evaluate(b, i, q, qd, 0, 0, &ev, ctx);
     if (st < 0) return st;
     for (int r = 0; r < f->n; r++) {
       if (f->pad[r] < 0) F[r] += ev.Q[film_q(f->kind[r])];

@@ -7,8 +7,78 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "tpjb/reynolds.h"
+
+/* Coefficient arrays of the tests. The solver takes its coefficients as
+ * const inputs (tpjb_reynolds_set_coefficients copies them); each test
+ * solver gets arrays of its own here, written by the test and committed
+ * before every solve: test_create / test_destroy in place of the
+ * library's create / destroy, test_kx ... test_s for the arrays,
+ * test_solve = set the coefficients, then tpjb_reynolds_solve. */
+#define TEST_MAX_SOLVERS 32
+typedef struct {
+  tpjb_reynolds *r;
+  double *kx, *kz, *cx, *s;
+} test_coefs;
+static test_coefs test_coef_table[TEST_MAX_SOLVERS];
+
+static inline test_coefs *test_coefs_of(const tpjb_reynolds *r) {
+  for (int k = 0; k < TEST_MAX_SOLVERS; k++)
+    if (r && test_coef_table[k].r == r) return &test_coef_table[k];
+  return NULL;
+}
+static inline int test_create(const tpjb_reynolds_grid *g, tpjb_ctx *ctx,
+                              tpjb_reynolds **out) {
+  int st = tpjb_reynolds_create(g, ctx, out);
+  if (st != 0 || !*out) return st;
+  for (int k = 0; k < TEST_MAX_SOLVERS; k++) {
+    test_coefs *t = &test_coef_table[k];
+    if (t->r) continue;
+    const size_t nx = (size_t)g->nx, nz = (size_t)g->nz;
+    t->r = *out;
+    t->kx = calloc((nx + 1) * nz, sizeof(double));
+    t->cx = calloc((nx + 1) * nz, sizeof(double));
+    t->kz = calloc(nx * (nz + 1), sizeof(double));
+    t->s = calloc(nx * nz, sizeof(double));
+    return st;
+  }
+  abort(); /* more live solvers than the table holds */
+}
+static inline void test_destroy(tpjb_reynolds **r) {
+  test_coefs *t = r ? test_coefs_of(*r) : NULL;
+  if (t) {
+    free(t->kx);
+    free(t->kz);
+    free(t->cx);
+    free(t->s);
+    memset(t, 0, sizeof *t);
+  }
+  tpjb_reynolds_destroy(r);
+}
+static inline double *test_kx(const tpjb_reynolds *r) {
+  test_coefs *t = test_coefs_of(r);
+  return t ? t->kx : NULL;
+}
+static inline double *test_kz(const tpjb_reynolds *r) {
+  test_coefs *t = test_coefs_of(r);
+  return t ? t->kz : NULL;
+}
+static inline double *test_cx(const tpjb_reynolds *r) {
+  test_coefs *t = test_coefs_of(r);
+  return t ? t->cx : NULL;
+}
+static inline double *test_s(const tpjb_reynolds *r) {
+  test_coefs *t = test_coefs_of(r);
+  return t ? t->s : NULL;
+}
+static inline int test_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
+                             tpjb_ctx *ctx) {
+  test_coefs *t = test_coefs_of(r);
+  if (t) tpjb_reynolds_set_coefficients(r, t->kx, t->kz, t->cx, t->s, ctx);
+  return tpjb_reynolds_solve(r, bc, ctx);
+}
 
 /* Gap h(x, z) in m and its derivative with respect to a parameter. */
 typedef struct {

@@ -16,6 +16,7 @@
 
 #include "reynolds/reynolds_impl.h"
 #include "test.h"
+#include "reynolds_test_util.h"
 
 #define CHECK_MSG(ctx, text)                                                   \
   do {                                                                         \
@@ -73,12 +74,12 @@ static void dense_reference(int nx, int nz, int periodic) {
   const double lx = 0.03 * nx, lz = 0.02 * nz;
   tpjb_reynolds_grid grid = {nx, nz, lx, lz, periodic};
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return;
   const int n = nx * nz;
   const double dx = lx / nx, dz = lz / nz;
-  double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
-  double *cx = tpjb_reynolds_cx(r), *s = tpjb_reynolds_s(r);
+  double *kx = test_kx(r), *kz = test_kz(r);
+  double *cx = test_cx(r), *s = test_s(r);
   for (int f = 0; f < (nx + 1) * nz; f++) {
     kx[f] = 1e-10 * (0.2 + urand());
     cx[f] = 0.01 * (urand() - 0.3);
@@ -147,7 +148,7 @@ static void dense_reference(int nx, int nz, int periodic) {
       }
     }
   dense_solve(n, A, f);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   const double *p = tpjb_reynolds_pressure(r);
   double err = 0.0, pm = 0.0;
   for (int c = 0; c < n; c++) {
@@ -159,7 +160,7 @@ static void dense_reference(int nx, int nz, int periodic) {
   CHECK(err <= 1e-11 * pm);
   free(A);
   free(f);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
   tpjb_ctx_destroy(&ctx);
 }
 
@@ -191,11 +192,11 @@ static void check_matrix(const tpjb_reynolds *r) {
 static void matrix_structure(tpjb_ctx *ctx) {
   tpjb_reynolds_grid grid = {12, 6, 0.1, 0.05, 0};
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return;
   CHECK(r->nnz == 5 * 72 - 2 * 12 - 2 * 6);
-  double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
-  double *cx = tpjb_reynolds_cx(r);
+  double *kx = test_kx(r), *kz = test_kz(r);
+  double *cx = test_cx(r);
   for (int j = 0; j < 6; j++)
     for (int i = 0; i <= 12; i++) {
       const double h = 1.0 + 0.8 * cos(2 * TPJB_PI * i / 12.0); /* conv-div */
@@ -206,16 +207,16 @@ static void matrix_structure(tpjb_ctx *ctx) {
     kz[f] = 1e-10;
   tpjb_reynolds_bc bc;
   tpjb_reynolds_bc_default(&bc);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   CHECK(tpjb_reynolds_stats_of(r)->n_cavitated > 0);
   check_matrix(r);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
   /* periodic nx = 2: one pattern entry shared by two faces */
   tpjb_reynolds_grid g2 = {2, 3, 0.1, 0.05, 1};
-  CHECK_STATUS(tpjb_reynolds_create(&g2, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&g2, ctx, &r), TPJB_SUCCESS);
   if (!r) return;
   CHECK(r->nnz == 6 + 6 + 2 * 4); /* diag, E = W neighbour, 4 z-couplings */
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
 }
 
 /* Allocator that fails on the k-th call (counting from 0). */
@@ -246,10 +247,10 @@ static void alloc_failures(void) {
     fa.calls = 0;
     fa.fail_at = k;
     tpjb_reynolds *r = (tpjb_reynolds *)&grid; /* must be overwritten */
-    const int st = tpjb_reynolds_create(&grid, ctx, &r);
+    const int st = test_create(&grid, ctx, &r);
     if (st == TPJB_SUCCESS) {
       ok = 1;
-      tpjb_reynolds_destroy(&r);
+      test_destroy(&r);
       CHECK(r == NULL);
     } else if (st != TPJB_ERR_NOMEM || r != NULL ||
                tpjb_ctx_status(ctx) != TPJB_ERR_NOMEM) {
@@ -269,22 +270,22 @@ static void errors(tpjb_ctx *ctx) {
   tpjb_reynolds *r = (tpjb_reynolds *)ctx;
   /* grids */
   tpjb_reynolds_grid g1 = {1, 5, 0.1, 0.05, 0};
-  CHECK_STATUS(tpjb_reynolds_create(&g1, ctx, &r), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_create(&g1, ctx, &r), TPJB_ERR_INPUT);
   CHECK(r == NULL);
   CHECK_MSG(ctx, "nx = 1");
   tpjb_reynolds_grid g2 = {4, 5, 0.1, 0.0, 0};
-  CHECK_STATUS(tpjb_reynolds_create(&g2, ctx, &r), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_create(&g2, ctx, &r), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "lz = 0 m");
   tpjb_reynolds_grid g3 = {4, 5, NAN, 0.1, 0};
-  CHECK_STATUS(tpjb_reynolds_create(&g3, ctx, &r), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_create(&g3, ctx, &r), TPJB_ERR_INPUT);
   tpjb_reynolds_grid g4 = {100000, 100000, 0.1, 0.1, 0};
-  CHECK_STATUS(tpjb_reynolds_create(&g4, ctx, &r), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_create(&g4, ctx, &r), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "too large");
-  CHECK_STATUS(tpjb_reynolds_create(NULL, ctx, &r), TPJB_ERR_INPUT);
-  CHECK_STATUS(tpjb_reynolds_create(&g1, ctx, NULL), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_create(NULL, ctx, &r), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_create(&g1, ctx, NULL), TPJB_ERR_INPUT);
 
   tpjb_reynolds_grid grid = {6, 5, 0.06, 0.05, 0};
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return;
   CHECK(tpjb_reynolds_grid_of(r)->nx == 6);
   const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
@@ -306,43 +307,43 @@ static void errors(tpjb_ctx *ctx) {
         bc.p_trail == 0 && bc.p_side == 0 && bc.p_cav == 0);
   CHECK(bc.reuse_factorization == 1 && bc.reuse_max_iter == 8);
   /* all coefficients still 0 from create */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
   CHECK_MSG(ctx, "x-face (i, j) = (0, 0)");
 
-  double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
-  double *cx = tpjb_reynolds_cx(r), *s = tpjb_reynolds_s(r);
+  double *kx = test_kx(r), *kz = test_kz(r);
+  double *cx = test_cx(r), *s = test_s(r);
   for (int f = 0; f < 7 * 5; f++)
     kx[f] = 1e-10, cx[f] = 0.01 * (1 - f % 7 / 7.);
   for (int f = 0; f < 6 * 6; f++)
     kz[f] = 1e-10;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   double p_good[30];
   memcpy(p_good, tpjb_reynolds_pressure(r), sizeof p_good);
   CHECK(st->factorizations >= 1 &&
         st->solves == st->factorizations + st->preconditioned_iterations);
 
   kx[3 + 7 * 2] = 0.0; /* x-face (3, 2) */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
   printf("zero kx: \"%s\"\n", tpjb_ctx_message(ctx));
   CHECK_MSG(ctx, "kx = 0 m s on x-face (i, j) = (3, 2)");
   kx[3 + 7 * 2] = 1e-10;
   kx[6 + 7 * 4] = -2e-10; /* trailing boundary face (6, 4) */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
   CHECK_MSG(ctx, "kx = -2e-10 m s on x-face (i, j) = (6, 4)");
   kx[6 + 7 * 4] = 1e-10;
   kz[1 + 6 * 4] = NAN; /* z-face (1, 4) */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
   printf("NaN kz: \"%s\"\n", tpjb_ctx_message(ctx));
   CHECK_MSG(ctx, "on z-face (i, j) = (1, 4)");
   kz[1 + 6 * 4] = INFINITY;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_SINGULAR);
   kz[1 + 6 * 4] = 1e-10;
   s[2 + 6 * 3] = INFINITY;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "cell (i, j) = (2, 3)");
   s[2 + 6 * 3] = 0.0;
   cx[5] = NAN;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "cx = nan");
   cx[5] = 0.01;
   /* outputs untouched by the failures; the factors still match them */
@@ -357,50 +358,51 @@ static void errors(tpjb_ctx *ctx) {
   /* bc */
   tpjb_reynolds_bc b2 = bc;
   b2.max_iter = 0;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b2, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &b2, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "max_iter = 0");
   b2 = bc;
   b2.r_tol = -1.0;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b2, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &b2, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "r_tol = -1");
   b2 = bc;
   b2.reuse_max_iter = 0;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b2, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &b2, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "reuse_max_iter = 0 must be >= 1");
   b2.reuse_factorization = 0; /* the limit is not used then */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b2, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &b2, ctx), TPJB_SUCCESS);
   b2 = bc;
   b2.p_side = NAN;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b2, ctx), TPJB_ERR_INPUT);
-  CHECK_STATUS(tpjb_reynolds_solve(r, NULL, ctx), TPJB_ERR_INPUT);
-  CHECK_STATUS(tpjb_reynolds_solve(NULL, &bc, ctx), TPJB_ERR_INPUT);
-  tpjb_reynolds_destroy(&r);
+  CHECK_STATUS(test_solve(r, &b2, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, NULL, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(NULL, &bc, ctx), TPJB_ERR_INPUT);
+  test_destroy(&r);
   CHECK(r == NULL);
 
   /* periodic seam: face nx must equal face 0 */
   tpjb_reynolds_grid gp = {6, 5, 0.06, 0.05, 1};
-  CHECK_STATUS(tpjb_reynolds_create(&gp, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&gp, ctx, &r), TPJB_SUCCESS);
   if (!r) return;
-  kx = tpjb_reynolds_kx(r);
-  kz = tpjb_reynolds_kz(r);
+  kx = test_kx(r);
+  kz = test_kz(r);
   for (int f = 0; f < 7 * 5; f++)
     kx[f] = 1e-10;
   for (int f = 0; f < 6 * 6; f++)
     kz[f] = 1e-10;
   kx[6 + 7 * 1] = 1.1e-10;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "periodic seam row j = 1");
   kx[6 + 7 * 1] = 1e-10 * (1 + 1e-14); /* round-off is accepted */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
-  tpjb_reynolds_destroy(&r);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
+  test_destroy(&r);
 
   /* NULL tolerance */
   tpjb_reynolds_destroy(NULL);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
   tpjb_reynolds_reset(NULL);
   tpjb_reynolds_bc_default(NULL);
   CHECK(tpjb_reynolds_pressure(NULL) == NULL);
-  CHECK(tpjb_reynolds_kx(NULL) == NULL);
+  CHECK_STATUS(tpjb_reynolds_set_coefficients(NULL, NULL, NULL, NULL, NULL, ctx),
+               TPJB_ERR_INPUT);
   CHECK(tpjb_reynolds_stats_of(NULL) == NULL);
   tpjb_reynolds_edge_flows(NULL, &lead, NULL, NULL);
   CHECK(lead == 0.0);

@@ -96,10 +96,10 @@ static tpjb_reynolds *partial_pad_create(tpjb_ctx *ctx, tpjb_reynolds_grid *grid
   tpjb_reynolds *r = NULL;
   *grid = g;
   *film = f;
-  CHECK_STATUS(tpjb_reynolds_create(grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return NULL;
-  fill_journal(grid, film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
-               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
+  fill_journal(grid, film, RHO, MU, OMEGA * RJ, 0, test_kx(r),
+               test_kz(r), test_cx(r));
   tpjb_reynolds_bc_default(bc);
   bc->p_lead = bc->p_trail = bc->p_side = 1e5;
   bc->p_cav = 0.0;
@@ -113,9 +113,9 @@ static void partial_pad(tpjb_ctx *ctx) {
   tpjb_reynolds *r = partial_pad_create(ctx, &grid, &film, &bc);
   if (!r) return;
   const int n = grid.nx * grid.nz;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   const tpjb_reynolds_stats st0 = *tpjb_reynolds_stats_of(r);
-  lcp_report rep = check_lcp(r, &bc, tpjb_reynolds_s(r));
+  lcp_report rep = check_lcp(r, &bc, test_s(r));
   printf("partial pad 80x20: p_max = %.4e Pa, %d cavitated cells, %d "
          "active-set iterations, %ld factorizations\n",
          rep.pmax, rep.ncav, st0.iterations, st0.factorizations);
@@ -136,8 +136,8 @@ static void partial_pad(tpjb_ctx *ctx) {
   /* independent reference: projected SOR on the same discrete LCP */
   double *pref = malloc(sizeof(double) * (size_t)n);
   const int sweeps = psor_reference(
-      &grid, tpjb_reynolds_kx(r), tpjb_reynolds_kz(r), tpjb_reynolds_cx(r),
-      tpjb_reynolds_s(r), &bc, 1.9, 1e-13, 100000, pref);
+      &grid, test_kx(r), test_kz(r), test_cx(r),
+      test_s(r), &bc, 1.9, 1e-13, 100000, pref);
   CHECK(sweeps > 0);
   const double dref = max_diff(tpjb_reynolds_pressure(r), pref, n);
   printf("  PSOR reference (%d sweeps): max |p - p_psor| = %.3e Pa\n", sweeps,
@@ -148,9 +148,9 @@ static void partial_pad(tpjb_ctx *ctx) {
   unsigned char *cav0 = malloc((size_t)n);
   memcpy(cav0, tpjb_reynolds_cavitated(r), (size_t)n);
   film.eps *= 1.0 + 1e-7;
-  fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
-               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, test_kx(r),
+               test_kz(r), test_cx(r));
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   const tpjb_reynolds_stats st1 = *tpjb_reynolds_stats_of(r);
   CHECK(memcmp(cav0, tpjb_reynolds_cavitated(r), (size_t)n) == 0);
   CHECK(st1.iterations == 1);
@@ -159,7 +159,7 @@ static void partial_pad(tpjb_ctx *ctx) {
   CHECK(st1.solves - st0.solves ==
         st1.preconditioned_iterations - st0.preconditioned_iterations);
   CHECK(st1.solves - st0.solves >= 1 && st1.solves - st0.solves <= 8);
-  check_lcp(r, &bc, tpjb_reynolds_s(r));
+  check_lcp(r, &bc, test_s(r));
   printf("  warm re-solve: %d iteration, %ld factorization, %ld solves "
          "(PCG on stale factors)\n",
          st1.iterations, st1.factorizations - st0.factorizations,
@@ -168,23 +168,23 @@ static void partial_pad(tpjb_ctx *ctx) {
    * iteration refactors; the warm re-solve is 1 factorization, 1 solve */
   {
     tpjb_reynolds *r2 = NULL;
-    CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r2), TPJB_SUCCESS);
+    CHECK_STATUS(test_create(&grid, ctx, &r2), TPJB_SUCCESS);
     if (r2) {
       tpjb_reynolds_bc bc0 = bc;
       bc0.reuse_factorization = 0;
       journal_film f0 = film;
       f0.eps = 0.6;
-      fill_journal(&grid, &f0, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r2),
-                   tpjb_reynolds_kz(r2), tpjb_reynolds_cx(r2));
-      CHECK_STATUS(tpjb_reynolds_solve(r2, &bc0, ctx), TPJB_SUCCESS);
+      fill_journal(&grid, &f0, RHO, MU, OMEGA * RJ, 0, test_kx(r2),
+                   test_kz(r2), test_cx(r2));
+      CHECK_STATUS(test_solve(r2, &bc0, ctx), TPJB_SUCCESS);
       const tpjb_reynolds_stats a = *tpjb_reynolds_stats_of(r2);
       CHECK(a.factorizations == a.iterations && a.solves == a.iterations);
       CHECK(a.iterations == st0.iterations);
       CHECK(a.preconditioned_iterations == 0 &&
             a.refactorizations_avoided == 0 && a.reuse_rejected == 0);
-      fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r2),
-                   tpjb_reynolds_kz(r2), tpjb_reynolds_cx(r2));
-      CHECK_STATUS(tpjb_reynolds_solve(r2, &bc0, ctx), TPJB_SUCCESS);
+      fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, test_kx(r2),
+                   test_kz(r2), test_cx(r2));
+      CHECK_STATUS(test_solve(r2, &bc0, ctx), TPJB_SUCCESS);
       const tpjb_reynolds_stats b = *tpjb_reynolds_stats_of(r2);
       CHECK(b.iterations == 1);
       CHECK(b.factorizations - a.factorizations == 1);
@@ -195,7 +195,7 @@ static void partial_pad(tpjb_ctx *ctx) {
              "- p_reuse| = %.3e Pa\n",
              (int)a.factorizations, d);
       CHECK(d <= 1e-12 * rep.pmax);
-      tpjb_reynolds_destroy(&r2);
+      test_destroy(&r2);
     }
   }
 
@@ -203,7 +203,7 @@ static void partial_pad(tpjb_ctx *ctx) {
   double *p1 = malloc(sizeof(double) * (size_t)n);
   memcpy(p1, tpjb_reynolds_pressure(r), sizeof(double) * (size_t)n);
   tpjb_reynolds_reset(r);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   CHECK(tpjb_reynolds_stats_of(r)->iterations == st0.iterations);
   CHECK(max_diff(p1, tpjb_reynolds_pressure(r), n) <= 1e-12 * rep.pmax);
 
@@ -212,7 +212,7 @@ static void partial_pad(tpjb_ctx *ctx) {
   tpjb_reynolds_reset(r);
   tpjb_reynolds_bc bc1 = bc;
   bc1.max_iter = 1;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc1, ctx), TPJB_ERR_NOT_CONVERGED);
+  CHECK_STATUS(test_solve(r, &bc1, ctx), TPJB_ERR_NOT_CONVERGED);
   printf("  max_iter = 1: \"%s\"\n", tpjb_ctx_message(ctx));
   CHECK(strstr(tpjb_ctx_message(ctx), "after 1 active-set iterations") != NULL);
   CHECK(strstr(tpjb_ctx_message(ctx), "cells changed in the last") != NULL);
@@ -222,17 +222,17 @@ static void partial_pad(tpjb_ctx *ctx) {
   CHECK_STATUS(tpjb_reynolds_sensitivity(r, NULL, NULL, NULL, NULL, dp, ctx),
                TPJB_ERR_INPUT);
   /* the reset holds until a solve succeeds: full-film start again */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   CHECK(tpjb_reynolds_stats_of(r)->iterations == st0.iterations);
   CHECK(max_diff(p1, tpjb_reynolds_pressure(r), n) <= 1e-12 * rep.pmax);
 
   /* mass balance with cavitation (header, edge_flows):
    * lead - trail - side = sum_F s dx dz - sum_C (net outflow of c) */
   {
-    double *s = tpjb_reynolds_s(r);
+    double *s = test_s(r);
     for (int c = 0; c < n; c++)
       s[c] = RHO * CL * 0.3 * sin(0.7 * c); /* squeeze */
-    CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+    CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
     check_lcp(r, &bc, s);
     double *qx = malloc(sizeof(double) * (size_t)((grid.nx + 1) * grid.nz));
     double *qz = malloc(sizeof(double) * (size_t)grid.nx * (grid.nz + 1));
@@ -261,7 +261,7 @@ static void partial_pad(tpjb_ctx *ctx) {
   free(cav0);
   free(p1);
   free(dp);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
 }
 
 /* Relative defect of the cavitating mass balance (R7) of the current
@@ -300,9 +300,9 @@ static void reuse_sequence(int nonuniform, tpjb_ctx *ctx) {
   const double th0 = 60.0 * TPJB_PI / 180, th1 = 300.0 * TPJB_PI / 180;
   tpjb_reynolds_grid grid = {60, 20, RJ * (th1 - th0), LB, 0};
   tpjb_reynolds *ron = NULL, *roff = NULL, *rone = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &ron), TPJB_SUCCESS);
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &roff), TPJB_SUCCESS);
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &rone), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &ron), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &roff), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &rone), TPJB_SUCCESS);
   if (!ron || !roff || !rone) return;
   const int n = grid.nx * grid.nz;
   tpjb_reynolds_bc bon, boff, bone;
@@ -326,12 +326,12 @@ static void reuse_sequence(int nonuniform, tpjb_ctx *ctx) {
     const tpjb_reynolds_bc *bb[3] = {&bon, &boff, &bone};
     for (int v = 0; v < 3; v++) {
       fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0,
-                   tpjb_reynolds_kx(rr[v]), tpjb_reynolds_kz(rr[v]),
-                   tpjb_reynolds_cx(rr[v]));
-      double *s = tpjb_reynolds_s(rr[v]);
+                   test_kx(rr[v]), test_kz(rr[v]),
+                   test_cx(rr[v]));
+      double *s = test_s(rr[v]);
       for (int c = 0; c < n; c++)
         s[c] = RHO * CL * 0.3 * sin(0.7 * c); /* squeeze */
-      const int st = tpjb_reynolds_solve(rr[v], bb[v], ctx);
+      const int st = test_solve(rr[v], bb[v], ctx);
       ok &= st == TPJB_SUCCESS;
       const lcp_report rep = check_lcp(rr[v], bb[v], s);
       pmax = fmax(pmax, rep.pmax);
@@ -373,9 +373,9 @@ static void reuse_sequence(int nonuniform, tpjb_ctx *ctx) {
   CHECK(b->preconditioned_iterations == 0 && b->refactorizations_avoided == 0);
   CHECK(e->factorizations <= b->factorizations);
   free(cprev);
-  tpjb_reynolds_destroy(&rone);
-  tpjb_reynolds_destroy(&ron);
-  tpjb_reynolds_destroy(&roff);
+  test_destroy(&rone);
+  test_destroy(&ron);
+  test_destroy(&roff);
 }
 
 /* Full film with squeeze: lead - trail - side = sum s dx dz (round-off). */
@@ -385,12 +385,12 @@ static void mass_conservation(int periodic, tpjb_ctx *ctx) {
   tpjb_reynolds_grid grid = {60, 24, RJ * arc, LB, periodic};
   journal_film film = {RJ, CL, 0.5, th0, 1.0, 0};
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return;
   const int n = grid.nx * grid.nz;
-  fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
-               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
-  double *s = tpjb_reynolds_s(r);
+  fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, test_kx(r),
+               test_kz(r), test_cx(r));
+  double *s = test_s(r);
   const double dx = grid.lx / grid.nx, dz = grid.lz / grid.nz;
   double S = 0.0;
   for (int j = 0; j < grid.nz; j++)
@@ -406,7 +406,7 @@ static void mass_conservation(int periodic, tpjb_ctx *ctx) {
   bc.p_trail = 0.5e5;
   bc.p_side = 0.0;
   bc.p_cav = -1e12; /* full film */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   CHECK(tpjb_reynolds_stats_of(r)->n_cavitated == 0);
   double lead, trail, side;
   tpjb_reynolds_edge_flows(r, &lead, &trail, &side);
@@ -428,7 +428,7 @@ static void mass_conservation(int periodic, tpjb_ctx *ctx) {
   CHECK_CLOSE(lead2, lead, 1e-14, 0.0);
   (void)n;
   free(qx);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
 }
 
 /* 360 deg journal, periodic in x, cavitating; against PSOR. */
@@ -436,15 +436,15 @@ static void full_journal(tpjb_ctx *ctx) {
   tpjb_reynolds_grid grid = {72, 16, 2 * TPJB_PI * RJ, LB, 1};
   journal_film film = {RJ, CL, 0.7, 0.0, 1.0, 0};
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return;
   const int n = grid.nx * grid.nz;
-  fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
-               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
+  fill_journal(&grid, &film, RHO, MU, OMEGA * RJ, 0, test_kx(r),
+               test_kz(r), test_cx(r));
   tpjb_reynolds_bc bc;
   tpjb_reynolds_bc_default(&bc);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
-  lcp_report rep = check_lcp(r, &bc, tpjb_reynolds_s(r));
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
+  lcp_report rep = check_lcp(r, &bc, test_s(r));
   const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
   /* cavitation in the divergent half (theta in (pi, 2 pi)), pressure peak
    * in the convergent half */
@@ -460,15 +460,15 @@ static void full_journal(tpjb_ctx *ctx) {
   CHECK(rep.ncav > n / 4 && rep.ncav < 3 * n / 4);
   double *pref = malloc(sizeof(double) * (size_t)n);
   const int sweeps = psor_reference(
-      &grid, tpjb_reynolds_kx(r), tpjb_reynolds_kz(r), tpjb_reynolds_cx(r),
-      tpjb_reynolds_s(r), &bc, 1.9, 1e-13, 100000, pref);
+      &grid, test_kx(r), test_kz(r), test_cx(r),
+      test_s(r), &bc, 1.9, 1e-13, 100000, pref);
   const double dref = max_diff(p, pref, n);
   printf("  PSOR reference (%d sweeps): max |p - p_psor| = %.3e Pa\n", sweeps,
          dref);
   CHECK(sweeps > 0);
   CHECK(dref <= 1e-9 * rep.pmax);
   free(pref);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
 }
 
 /* Degenerate LCP: p* = A X^2 (1 + sin(pi Z) / 2) with X = (x_i - x_i0)/lx
@@ -490,9 +490,9 @@ static void cycling_guard(int solver, tpjb_ctx *ctx) {
   const int candidates = 200;
   for (int cand = 0; cand < candidates; cand++) {
     tpjb_reynolds *r = NULL;
-    if (tpjb_reynolds_create(&g, ctx, &r) != TPJB_SUCCESS) break;
-    double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
-    double *s = tpjb_reynolds_s(r);
+    if (test_create(&g, ctx, &r) != TPJB_SUCCESS) break;
+    double *kx = test_kx(r), *kz = test_kz(r);
+    double *s = test_s(r);
     for (int f = 0; f < (nx + 1) * nz; f++)
       kx[f] = 1e-9 * (1.0 + 0.3 * sin((double)f));
     for (int f = 0; f < nx * (nz + 1); f++)
@@ -530,7 +530,7 @@ static void cycling_guard(int solver, tpjb_ctx *ctx) {
             gn * (ps[c] - (j == nz - 1 ? bc.p_side : ps[c + nx]));
         s[c] = -out / (dx * dz);
       }
-    const int st = tpjb_reynolds_solve(r, &bc, ctx);
+    const int st = test_solve(r, &bc, ctx);
     const tpjb_reynolds_stats *S = tpjb_reynolds_stats_of(r);
     if (st != TPJB_SUCCESS) failed++;
     if (S->cycles_detected) {
@@ -540,7 +540,7 @@ static void cycling_guard(int solver, tpjb_ctx *ctx) {
     const double *p = tpjb_reynolds_pressure(r);
     for (int c = 0; c < n; c++)
       if (p[c] < bc.p_cav) infeasible++;
-    tpjb_reynolds_destroy(&r);
+    test_destroy(&r);
   }
   printf("cycling guard (%s): %d of %d degenerate problems cycled, all "
          "solved (%d failed); largest dual violation after a cycle %.1e "
@@ -579,7 +579,7 @@ static void pinned_cells(tpjb_ctx *ctx) {
   double *qz = malloc(sizeof(double) * (size_t)(nx * (grid.nz + 1)));
   double *res = malloc(sizeof(double) * (size_t)n);
   unsigned char *fixed = calloc((size_t)n, 1);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   memcpy(p0, tpjb_reynolds_pressure(r), sizeof(double) * (size_t)n);
   const unsigned char *cav = tpjb_reynolds_cavitated(r);
   int ccav = -1, cfree = -1, cpeak = 0;
@@ -597,7 +597,7 @@ static void pinned_cells(tpjb_ctx *ctx) {
 
   /* (a) a cavitated cell pinned */
   CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, ccav, ctx), TPJB_SUCCESS);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
   CHECK(st->n_pinned == 1);
   CHECK(st->pinned_pressure == 0.0);
@@ -605,16 +605,16 @@ static void pinned_cells(tpjb_ctx *ctx) {
 
   /* (b) the free cell of least pressure pinned as well */
   CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, cfree, ctx), TPJB_SUCCESS);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   const double *p = tpjb_reynolds_pressure(r);
   fixed[ccav] = fixed[cfree] = 1;
   const int sweeps = psor_reference_fixed(
-      &grid, tpjb_reynolds_kx(r), tpjb_reynolds_kz(r), tpjb_reynolds_cx(r),
-      tpjb_reynolds_s(r), &bc, fixed, 1.9, 1e-13, 100000, pref);
+      &grid, test_kx(r), test_kz(r), test_cx(r),
+      test_s(r), &bc, fixed, 1.9, 1e-13, 100000, pref);
   CHECK(sweeps > 0);
-  residual_from_fluxes(r, tpjb_reynolds_s(r), qx, qz, res);
+  residual_from_fluxes(r, test_s(r), qx, qz, res);
   {
-    const double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
+    const double *kx = test_kx(r), *kz = test_kz(r);
     const int i = cfree % nx, j = cfree / nx;
     const int fw = i + (nx + 1) * j, fs = i + nx * j;
     const double acc = (kx[fw] + kx[fw + 1]) * dz / dx +
@@ -644,7 +644,7 @@ static void pinned_cells(tpjb_ctx *ctx) {
   CHECK(tpjb_reynolds_pinned(r)[cfree] == 0);
   const long released = st->pins_released;
   CHECK_STATUS(tpjb_reynolds_pin_cavitated(r, cpeak, ctx), TPJB_SUCCESS);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   CHECK(st->n_pinned == 0 && st->pins_released == released + 1);
   CHECK(tpjb_reynolds_pinned(r)[cpeak] == 0);
   CHECK(max_diff(tpjb_reynolds_pressure(r), p0, n) <= 1e-9 * pmax);
@@ -654,22 +654,22 @@ static void pinned_cells(tpjb_ctx *ctx) {
    * most what stats.pinned_pressure says: -r_c / a_cc on the cavitated
    * cells, p_cav - p on the full-film ones (both recomputed here) */
   tpjb_reynolds_unpin_all(r);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   unsigned char *set0 = malloc((size_t)n);
   memcpy(set0, tpjb_reynolds_cavitated(r), (size_t)n);
   CHECK_STATUS(tpjb_reynolds_freeze_set(r, ctx), TPJB_SUCCESS);
   journal_film moved = film;
   moved.eps *= 0.8;
   moved.theta0 += 0.05;
-  fill_journal(&grid, &moved, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
-               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  fill_journal(&grid, &moved, RHO, MU, OMEGA * RJ, 0, test_kx(r),
+               test_kz(r), test_cx(r));
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   CHECK(memcmp(set0, tpjb_reynolds_cavitated(r), (size_t)n) == 0);
   CHECK(st->n_pinned == n);
   {
-    const double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
+    const double *kx = test_kx(r), *kz = test_kz(r);
     const double *pf = tpjb_reynolds_pressure(r);
-    residual_from_fluxes(r, tpjb_reynolds_s(r), qx, qz, res);
+    residual_from_fluxes(r, test_s(r), qx, qz, res);
     double worst = 0.0, pm = 0.0;
     for (int c = 0; c < n; c++) {
       const int i = c % nx, j = c / nx, nz = grid.nz;
@@ -689,7 +689,7 @@ static void pinned_cells(tpjb_ctx *ctx) {
     CHECK_CLOSE(missed, worst, 1e-9, 0);
     /* the moved film's own set differs */
     tpjb_reynolds_unpin_all(r);
-    CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+    CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
     CHECK(memcmp(set0, tpjb_reynolds_cavitated(r), (size_t)n) != 0);
   }
   free(set0);
@@ -704,7 +704,7 @@ done:
   free(qz);
   free(res);
   free(fixed);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
 }
 
 int main(void) {

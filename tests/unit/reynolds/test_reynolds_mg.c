@@ -59,12 +59,12 @@ static tpjb_reynolds_grid grid_of(const film_case *fc) {
 static tpjb_reynolds *make(const film_case *fc, double eps, tpjb_ctx *ctx) {
   tpjb_reynolds_grid g = grid_of(fc);
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&g, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&g, ctx, &r), TPJB_SUCCESS);
   if (!r) return NULL;
   tpjb_reynolds_set_symmetric_z0(r, fc->sym);
   journal_film film = {RJ, CL, eps, deg(fc->th0), 1.0, 0};
-  fill_journal(&g, &film, RHO, MU, OMEGA * RJ, 0, tpjb_reynolds_kx(r),
-               tpjb_reynolds_kz(r), tpjb_reynolds_cx(r));
+  fill_journal(&g, &film, RHO, MU, OMEGA * RJ, 0, test_kx(r),
+               test_kz(r), test_cx(r));
   return r;
 }
 
@@ -152,8 +152,8 @@ static void agreement(const film_case *fc, tpjb_ctx *ctx) {
   if (!rd || !rm) return;
   tpjb_reynolds_bc bd = bc_of(fc, TPJB_REYNOLDS_LINEAR_DIRECT);
   tpjb_reynolds_bc bm = bc_of(fc, TPJB_REYNOLDS_LINEAR_MULTIGRID);
-  CHECK_STATUS(tpjb_reynolds_solve(rd, &bd, ctx), TPJB_SUCCESS);
-  CHECK_STATUS(tpjb_reynolds_solve(rm, &bm, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(rd, &bd, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(rm, &bm, ctx), TPJB_SUCCESS);
   const tpjb_reynolds_stats *sd = tpjb_reynolds_stats_of(rd);
   const tpjb_reynolds_stats *sm = tpjb_reynolds_stats_of(rm);
   CHECK(sd->linear_solver == TPJB_REYNOLDS_LINEAR_DIRECT);
@@ -209,8 +209,8 @@ static void agreement(const film_case *fc, tpjb_ctx *ctx) {
   free(dpd);
   free(dpm);
   deriv_free(&dv);
-  tpjb_reynolds_destroy(&rd);
-  tpjb_reynolds_destroy(&rm);
+  test_destroy(&rd);
+  test_destroy(&rm);
 }
 
 /* O(n): iteration counts on grids refined 4x twice (cells), the
@@ -226,7 +226,7 @@ static void bounded_iterations(tpjb_ctx *ctx) {
     tpjb_reynolds *r = make(&fc, fc.eps, ctx);
     if (!r) return;
     tpjb_reynolds_bc bc = bc_of(&fc, TPJB_REYNOLDS_LINEAR_MULTIGRID);
-    CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+    CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
     const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
     it_solve[k] = st->mg_max_iterations;
     /* a sensitivity from 0 (the first after a solve has no start) */
@@ -260,7 +260,7 @@ static void bounded_iterations(tpjb_ctx *ctx) {
     free(w);
     free(dp);
     deriv_free(&dv);
-    tpjb_reynolds_destroy(&r);
+    test_destroy(&r);
   }
   /* refined 16x in cells: at most 2 iterations more than on the coarsest */
   CHECK(it_solve[2] <= it_solve[0] + 2);
@@ -289,9 +289,9 @@ static void auto_choice(tpjb_ctx *ctx) {
     CHECK((r->mg != NULL) == r->auto_mg);        /* built at create */
     CHECK((r->symbolic != NULL) == !r->auto_mg); /* only that path's */
     tpjb_reynolds_bc bc = bc_of(fcs[a], TPJB_REYNOLDS_LINEAR_AUTO);
-    CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+    CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
     CHECK(tpjb_reynolds_stats_of(r)->linear_solver == expect[a]);
-    tpjb_reynolds_destroy(&r);
+    test_destroy(&r);
   }
 }
 
@@ -305,12 +305,12 @@ static void switching_and_fallback(tpjb_ctx *ctx) {
   CHECK(r->mg == NULL); /* 2400 cells: direct at create */
   tpjb_reynolds_bc bd = bc_of(&fc, TPJB_REYNOLDS_LINEAR_DIRECT);
   tpjb_reynolds_bc bm = bc_of(&fc, TPJB_REYNOLDS_LINEAR_MULTIGRID);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bd, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bd, ctx), TPJB_SUCCESS);
   double *p0 = malloc(sizeof(double) * (size_t)n);
   memcpy(p0, tpjb_reynolds_pressure(r), sizeof(double) * (size_t)n);
   const double pmax = max_abs_of(p0, n);
   tpjb_reynolds_reset(r);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bm, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bm, ctx), TPJB_SUCCESS);
   const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
   CHECK(r->mg != NULL && st->linear_solver == TPJB_REYNOLDS_LINEAR_MULTIGRID);
   double d1 = 0.0;
@@ -322,7 +322,7 @@ static void switching_and_fallback(tpjb_ctx *ctx) {
   bf.mg_max_iter = 1;
   tpjb_reynolds_reset(r);
   const long fb0 = st->mg_fallbacks;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bf, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bf, ctx), TPJB_SUCCESS);
   CHECK(st->mg_fallbacks > fb0);
   double d2 = 0.0;
   for (int c = 0; c < n; c++)
@@ -335,7 +335,7 @@ static void switching_and_fallback(tpjb_ctx *ctx) {
       TPJB_SUCCESS);
   /* back to direct on the same object */
   tpjb_reynolds_reset(r);
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bd, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bd, ctx), TPJB_SUCCESS);
   CHECK(st->linear_solver == TPJB_REYNOLDS_LINEAR_DIRECT);
   double d3 = 0.0;
   for (int c = 0; c < n; c++)
@@ -347,7 +347,7 @@ static void switching_and_fallback(tpjb_ctx *ctx) {
   deriv_free(&dv);
   free(dp);
   free(p0);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
 }
 
 static void bc_checks(tpjb_ctx *ctx) {
@@ -368,26 +368,26 @@ static void bc_checks(tpjb_ctx *ctx) {
   CHECK(tpjb_reynolds_linear_solver_of_name(NULL) == -1);
   tpjb_reynolds_bc b = bc;
   b.linear_solver = 3;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &b, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "linear_solver = 3");
   b = bc;
   b.mg_rtol = 1.0;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &b, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "mg_rtol = 1");
   b.mg_rtol = NAN;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &b, ctx), TPJB_ERR_INPUT);
   b = bc;
   b.mg_max_iter = -1;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b, ctx), TPJB_ERR_INPUT);
+  CHECK_STATUS(test_solve(r, &b, ctx), TPJB_ERR_INPUT);
   CHECK_MSG(ctx, "mg_max_iter = -1");
   /* zeros select the defaults (a bc filled by hand) */
   b = bc;
   b.linear_solver = TPJB_REYNOLDS_LINEAR_MULTIGRID;
   b.mg_rtol = 0.0;
   b.mg_max_iter = 0;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &b, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &b, ctx), TPJB_SUCCESS);
   CHECK(tpjb_reynolds_stats_of(r)->mg_fallbacks == 0);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
 }
 
 /* allocation-failure injection into a create that builds the hierarchy */
@@ -418,11 +418,11 @@ static void alloc_failures(void) {
     fa.calls = 0;
     fa.fail_at = k;
     tpjb_reynolds *r = NULL;
-    const int st = tpjb_reynolds_create(&grid, ctx, &r);
+    const int st = test_create(&grid, ctx, &r);
     if (st == TPJB_SUCCESS) {
       ok = 1;
       CHECK(r->mg != NULL);
-      tpjb_reynolds_destroy(&r);
+      test_destroy(&r);
     } else if (st != TPJB_ERR_NOMEM || r != NULL) {
       bad++;
     }

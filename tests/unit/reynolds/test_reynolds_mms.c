@@ -10,6 +10,7 @@
 
 #include "test.h"
 #include "tpjb/reynolds.h"
+#include "reynolds_test_util.h"
 
 #define PI TPJB_PI
 
@@ -64,10 +65,10 @@ static double p_of(int periodic, double x, double z, double *px, double *pz,
 static double mms_error(int periodic, int nx, int nz, tpjb_ctx *ctx) {
   tpjb_reynolds_grid grid = {nx, nz, LX, LZ, periodic};
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return NAN;
-  double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
-  double *cx = tpjb_reynolds_cx(r), *s = tpjb_reynolds_s(r);
+  double *kx = test_kx(r), *kz = test_kz(r);
+  double *cx = test_cx(r), *s = test_s(r);
   const double dx = LX / nx, dz = LZ / nz;
   for (int j = 0; j < nz; j++)
     for (int i = 0; i <= nx; i++) {
@@ -96,7 +97,7 @@ static double mms_error(int periodic, int nx, int nz, tpjb_ctx *ctx) {
   tpjb_reynolds_bc_default(&bc);
   bc.p_lead = bc.p_trail = bc.p_side = PB;
   bc.p_cav = -1e12; /* no cavitation */
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
   CHECK(st->n_cavitated == 0);
   CHECK(st->iterations == 1);
@@ -114,7 +115,7 @@ static double mms_error(int periodic, int nx, int nz, tpjb_ctx *ctx) {
                              NULL, NULL, NULL);
       err = fmax(err, fabs(p[i + nx * j] - pe));
     }
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
   return err;
 }
 

@@ -73,16 +73,16 @@ static void fill(const problem *pb, int which, int deriv, double *kx,
 static int solve_at(tpjb_reynolds *r, problem *pb, int which, double q,
                     tpjb_ctx *ctx) {
   set_param(pb, which, q);
-  fill(pb, which, 0, tpjb_reynolds_kx(r), tpjb_reynolds_kz(r),
-       tpjb_reynolds_cx(r), tpjb_reynolds_s(r));
-  return tpjb_reynolds_solve(r, &pb->bc, ctx);
+  fill(pb, which, 0, test_kx(r), test_kz(r),
+       test_cx(r), test_s(r));
+  return test_solve(r, &pb->bc, ctx);
 }
 
 /* Compare sensitivity and central differences; returns relative error. */
 static double check_param(const char *name, problem pb, int which, double q0,
                           double dq, tpjb_ctx *ctx) {
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&pb.grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&pb.grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return NAN;
   const int n = pb.grid.nx * pb.grid.nz;
   const int nfx = (pb.grid.nx + 1) * pb.grid.nz;
@@ -127,7 +127,7 @@ static double check_param(const char *name, problem pb, int which, double q0,
   double *dp_ref = calloc((size_t)n, sizeof(double));
   {
     tpjb_reynolds *r0 = NULL;
-    CHECK_STATUS(tpjb_reynolds_create(&pb.grid, ctx, &r0), TPJB_SUCCESS);
+    CHECK_STATUS(test_create(&pb.grid, ctx, &r0), TPJB_SUCCESS);
     tpjb_reynolds_bc b0 = pb.bc;
     b0.reuse_factorization = 0;
     problem pr0 = pb;
@@ -139,7 +139,7 @@ static double check_param(const char *name, problem pb, int which, double q0,
           TPJB_SUCCESS);
       CHECK(tpjb_reynolds_stats_of(r0)->factorizations ==
             tpjb_reynolds_stats_of(r0)->iterations);
-      tpjb_reynolds_destroy(&r0);
+      test_destroy(&r0);
     }
   }
 
@@ -220,7 +220,7 @@ static double check_param(const char *name, problem pb, int which, double q0,
   free(cav0);
   free(dp_ref);
   free(dp_warm);
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
   return rel;
 }
 
@@ -249,7 +249,7 @@ static void newton_steps(int nsens, tpjb_ctx *ctx) {
   p[0].bc.reuse_factorization = 0; /* reference */
   p[2].bc.reuse_max_iter = 2;
   for (int v = 0; v < NV; v++)
-    CHECK_STATUS(tpjb_reynolds_create(&pb.grid, ctx, &r[v]), TPJB_SUCCESS);
+    CHECK_STATUS(test_create(&pb.grid, ctx, &r[v]), TPJB_SUCCESS);
   if (!r[0] || !r[1] || !r[2]) return;
   double *dkx = calloc((size_t)nfx, sizeof(double));
   double *dkz = calloc((size_t)nfz, sizeof(double));
@@ -316,7 +316,7 @@ static void newton_steps(int nsens, tpjb_ctx *ctx) {
   free(ds);
   for (int v = 0; v < NV; v++) {
     free(dp[v]);
-    tpjb_reynolds_destroy(&r[v]);
+    test_destroy(&r[v]);
   }
 }
 
@@ -337,8 +337,8 @@ static void sensitivity_by_pcg(tpjb_ctx *ctx) {
   const int nfx = (pb.grid.nx + 1) * pb.grid.nz;
   const int nfz = pb.grid.nx * (pb.grid.nz + 1);
   tpjb_reynolds *r = NULL, *r0 = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&pb.grid, ctx, &r), TPJB_SUCCESS);
-  CHECK_STATUS(tpjb_reynolds_create(&pb.grid, ctx, &r0), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&pb.grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&pb.grid, ctx, &r0), TPJB_SUCCESS);
   if (!r || !r0) return;
   problem off = pb;
   off.bc.reuse_factorization = 0;
@@ -390,8 +390,8 @@ static void sensitivity_by_pcg(tpjb_ctx *ctx) {
   free(ds);
   free(dp);
   free(dp0);
-  tpjb_reynolds_destroy(&r);
-  tpjb_reynolds_destroy(&r0);
+  test_destroy(&r);
+  test_destroy(&r0);
 }
 
 int main(void) {

@@ -26,6 +26,7 @@
 
 #include "test.h"
 #include "tpjb/reynolds.h"
+#include "reynolds_test_util.h"
 
 static const double LX = 0.05, LZ = 1.0;    /* m (lz = 20 lx) */
 static const double H1 = 40e-6, H2 = 20e-6; /* m */
@@ -48,10 +49,10 @@ static double slider(int nx, int nz, double *load, double *spread, double *pmax,
                      tpjb_ctx *ctx) {
   tpjb_reynolds_grid grid = {nx, nz, LX, LZ, 0};
   tpjb_reynolds *r = NULL;
-  CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+  CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
   if (!r) return NAN;
-  double *kx = tpjb_reynolds_kx(r), *kz = tpjb_reynolds_kz(r);
-  double *cx = tpjb_reynolds_cx(r);
+  double *kx = test_kx(r), *kz = test_kz(r);
+  double *cx = test_cx(r);
   const double dx = LX / nx;
   for (int j = 0; j < nz; j++)
     for (int i = 0; i <= nx; i++) {
@@ -67,7 +68,7 @@ static double slider(int nx, int nz, double *load, double *spread, double *pmax,
   tpjb_reynolds_bc bc;
   tpjb_reynolds_bc_default(&bc);
   bc.p_cav = -1e12;
-  CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+  CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
   const double *p = tpjb_reynolds_pressure(r);
   const int jm = nz / 2; /* nz odd: cell centre at z = lz/2 */
   double err = 0.0, w = 0.0, sp = 0.0, pm = 0.0;
@@ -82,7 +83,7 @@ static double slider(int nx, int nz, double *load, double *spread, double *pmax,
   *load = w;
   *spread = sp;
   *pmax = pm;
-  tpjb_reynolds_destroy(&r);
+  test_destroy(&r);
   return err;
 }
 

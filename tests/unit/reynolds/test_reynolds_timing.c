@@ -73,7 +73,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
 
   for (int reuse = 0; reuse < 3; reuse++) {
     tpjb_reynolds *r = NULL;
-    CHECK_STATUS(tpjb_reynolds_create(&grid, ctx, &r), TPJB_SUCCESS);
+    CHECK_STATUS(test_create(&grid, ctx, &r), TPJB_SUCCESS);
     if (!r) break;
     tpjb_reynolds_bc bc;
     tpjb_reynolds_bc_default(&bc);
@@ -89,10 +89,10 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
      * factorization) differ by up to 2e-3 in eps, ~1e-3 in h */
 #define SET_STATE(k)                                                           \
   fill_state(&grid, 0.6 * (1.0 + 1e-3 * sin(2.4 * (k) + 1.0)),                 \
-             tpjb_reynolds_kx(r), tpjb_reynolds_kz(r), tpjb_reynolds_cx(r), 0)
-    fill_state(&grid, 0.6, tpjb_reynolds_kx(r), tpjb_reynolds_kz(r),
-               tpjb_reynolds_cx(r), 0);
-    CHECK_STATUS(tpjb_reynolds_solve(r, &bc, ctx), TPJB_SUCCESS);
+             test_kx(r), test_kz(r), test_cx(r), 0)
+    fill_state(&grid, 0.6, test_kx(r), test_kz(r),
+               test_cx(r), 0);
+    CHECK_STATUS(test_solve(r, &bc, ctx), TPJB_SUCCESS);
     const tpjb_reynolds_stats *st = tpjb_reynolds_stats_of(r);
     if (!mg) out->refactor_cost = r->refactor_cost; /* KLU set up now */
 
@@ -101,7 +101,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
     for (int k = 0; k < cold_reps; k++) {
       tpjb_reynolds_reset(r);
       const double t0 = tpjb_wall_time();
-      tpjb_reynolds_solve(r, &bc, ctx);
+      test_solve(r, &bc, ctx);
       t[k] = tpjb_wall_time() - t0;
     }
     out->fact_cold[reuse] = (st->factorizations - f0) / cold_reps;
@@ -117,7 +117,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
     for (int k = 0; k < reps; k++) {
       SET_STATE(k);
       const double t0 = tpjb_wall_time();
-      tpjb_reynolds_solve(r, &bc, ctx);
+      test_solve(r, &bc, ctx);
       t[k] = tpjb_wall_time() - t0;
       i0 += st->iterations;
     }
@@ -136,7 +136,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
     long ps = 0, fs = 0;
     for (int k = 0; k < reps; k++) {
       SET_STATE(k);
-      tpjb_reynolds_solve(r, &bc, ctx);
+      test_solve(r, &bc, ctx);
       p0 = PCG_COUNT(st);
       f0 = st->factorizations;
       const double t0 = tpjb_wall_time();
@@ -155,7 +155,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
     for (int k = 0; k < reps; k++) {
       SET_STATE(k);
       const double t0 = tpjb_wall_time();
-      tpjb_reynolds_solve(r, &bc, ctx);
+      test_solve(r, &bc, ctx);
       for (int q = 0; q < STEP_SENS; q++)
         tpjb_reynolds_sensitivity(r, dk[0], dk[1], dk[2], NULL, dp, ctx);
       t[k] = tpjb_wall_time() - t0;
@@ -184,7 +184,7 @@ static void time_grid(int nx, int reps, int cold_reps, grid_result *out,
     }
 #undef SET_STATE
 #undef PCG_COUNT
-    tpjb_reynolds_destroy(&r);
+    test_destroy(&r);
   }
   printf("%3d x %-3d: nnz(L+U) %7ld (refactor = %4.1f solves in flops), "
          "refactor %9.1f us, klu_solve %7.1f us, %.0f cold / %.2f warm "

@@ -1,0 +1,1 @@
+tpjb_module(supply SOURCES supply.c DEPS tpjb_core)
