@@ -411,8 +411,9 @@ static void layer_flows(tpjb_energy *E, const tpjb_energy_flow *F, double U) {
   for (int j = 0; j < nz; j++)
     for (int i = 0; i <= nx; i++) {
       int f = i + (nx + 1) * j;
-      double h = F->hx[f], kx = E->rhox[f] * E->a2x[f] * h * h * h;
-      double cx = E->rhox[f] * U * E->bx[f] * h;
+      double h = F->hx[f];
+      double kx = tpjb__film_poiseuille(E->rhox[f] * E->a2x[f], h);
+      double cx = tpjb__film_couette(E->rhox[f] * U * E->bx[f], h);
       double G = (cx - F->qx[f]) / kx; /* q = -kx G + cx */
       E->Gx[f] = G;
       double base = E->rhox[f] * h * E->dz;
@@ -424,7 +425,8 @@ static void layer_flows(tpjb_energy *E, const tpjb_energy_flow *F, double U) {
   for (int j = 0; j <= nz; j++)
     for (int i = 0; i < nx; i++) {
       int f = i + nx * j;
-      double h = F->hz[f], kz = E->rhoz[f] * E->a2z[f] * h * h * h;
+      double h = F->hz[f];
+      double kz = tpjb__film_poiseuille(E->rhoz[f] * E->a2z[f], h);
       double G = (E->g.half && j == 0) ? 0.0 : -F->qz[f] / kz;
       E->Gz[f] = G;
       double base = E->rhoz[f] * h * E->dx;

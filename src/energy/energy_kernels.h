@@ -10,6 +10,29 @@
 #ifndef TPJB_ENERGY_KERNELS_H
 #define TPJB_ENERGY_KERNELS_H
 
+/* The film's coefficients of the Reynolds equation (overview.md §3,
+ * reynolds.h), the one place they are written: the energy equation (its
+ * layer flows) and the pad (its Reynolds coefficients, friction) call
+ * these. Per unit width, with a2 = F2/h^3 and b = 1 - F1/(h F0) (uniform
+ * viscosity: a2 = 1/(12 mu), b = 1/2, i0 = 1/mu):
+ *   Poiseuille conductance  k = rho a2 h^3,  dk/dh = 3 rho a2 h^2  (m s)
+ *   Couette flux            c = rho U b h,   dc/dh = rho U b   (kg/(m s))
+ *   journal shear           tau = U/(h i0) + b h dp/dx          (Pa)
+ * rho_a2 and rho_U_b are the products the callers hold. */
+static inline double tpjb__film_poiseuille(double rho_a2, double h) {
+  return rho_a2 * h * h * h;
+}
+static inline double tpjb__film_poiseuille_dh(double rho_a2, double h) {
+  return 3.0 * rho_a2 * h * h;
+}
+static inline double tpjb__film_couette(double rho_U_b, double h) {
+  return rho_U_b * h;
+}
+static inline double tpjb__film_shear(double U, double h, double i0, double b,
+                                      double dpdx) {
+  return U / (h * i0) + b * h * dpdx;
+}
+
 /* Integrals I0, I1, I2 of a layered fluidity profile f[0..ny-1].  (E1) */
 static inline void tpjb__layer_moments(const double *f, int ny, double *I0,
                                        double *I1, double *I2) {

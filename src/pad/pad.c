@@ -10,6 +10,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "../energy/energy_kernels.h" /* the film coefficients */
+
 struct tpjb_pad {
   tpjb_ctx *ctx;
   tpjb_pad_params pp;
@@ -312,27 +314,14 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
   }
   double *kx = P->kx, *kz = P->kz, *cx = P->cx, *s = P->s;
   const tpjb_energy_props *pr = P->props;
-  if (pr) { /* THD: rho F2 = rho a2 h^3, rho U (h - F1/F0) = rho U b h */
-    for (int m = 0; m < nfx; m++) {
-      double h = P->hx[m];
-      kx[m] = pr->rhox[m] * pr->a2x[m] * h * h * h;
-      cx[m] = pr->rhox[m] * U * pr->bx[m] * h;
-    }
-    for (int m = 0; m < nfz; m++) {
-      double h = P->hz[m];
-      kz[m] = pr->rhoz[m] * pr->a2z[m] * h * h * h;
-    }
-  } else {
-    for (int m = 0; m < nfx; m++) {
-      double h = P->hx[m];
-      kx[m] = kfac * h * h * h;
-      cx[m] = cfac * h;
-    }
-    for (int m = 0; m < nfz; m++) {
-      double h = P->hz[m];
-      kz[m] = kfac * h * h * h;
-    }
+  /* rho F2 = rho a2 h^3, rho U (h - F1/F0) = rho U b h (energy_kernels.h);
+   * HD: a2 = 1/(12 mu), b = 1/2 */
+  for (int m = 0; m < nfx; m++) {
+    kx[m] = tpjb__film_poiseuille(pr ? pr->rhox[m] * pr->a2x[m] : kfac, P->hx[m]);
+    cx[m] = tpjb__film_couette(pr ? pr->rhox[m] * U * pr->bx[m] : cfac, P->hx[m]);
   }
+  for (int m = 0; m < nfz; m++)
+    kz[m] = tpjb__film_poiseuille(pr ? pr->rhoz[m] * pr->a2z[m] : kfac, P->hz[m]);
   if (qdot) {
     tpjb_film_rate(P->film, TPJB_AT_CELLS, qdot, P->rate);
     for (int m = 0; m < nc; m++) /* d(rho h)/dt */
@@ -426,10 +415,9 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
         else { pe = P->pp.p_trail; dxe = 0.5 * dx; }
         double dpdx = (pe - pw) / (dxw + dxe);
         double h = P->hc[c];
-        if (pr) /* tau = U/F0 + (h - F1/F0) dp/dx */
-          F += P->fill[c] * (U / (h * pr->i0c[c]) + pr->bc[c] * h * dpdx);
-        else
-          F += P->fill[c] * (mu * U / h + 0.5 * h * dpdx);
+        /* tau = U/F0 + (h - F1/F0) dp/dx; HD: i0 = 1/mu, b = 1/2 */
+        F += P->fill[c] * (pr ? tpjb__film_shear(U, h, pr->i0c[c], pr->bc[c], dpdx)
+                              : tpjb__film_shear(U, h, 1.0 / mu, 0.5, dpdx));
       }
     }
     out->friction_force = w * F * P->dA;
@@ -449,13 +437,12 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
         double h = P->hx[m];
         double kf = pr ? pr->rhox[m] * pr->a2x[m] : kfac;
         double cf = pr ? pr->rhox[m] * U * pr->bx[m] : cfac;
-        P->dkx[m] = 3.0 * kf * h * h * gx[m]; /* d(rho a2 h^3)/dq */
+        P->dkx[m] = tpjb__film_poiseuille_dh(kf, h) * gx[m]; /* d(rho a2 h^3)/dq */
         P->dcx[m] = cf * gx[m];               /* d(rho U b h)/dq */
       }
       for (int m = 0; m < nfz; m++) {
-        double h = P->hz[m];
         double kf = pr ? pr->rhoz[m] * pr->a2z[m] : kfac;
-        P->dkz[m] = 3.0 * kf * h * h * gz[m];
+        P->dkz[m] = tpjb__film_poiseuille_dh(kf, P->hz[m]) * gz[m];
       }
       double *dpl = P->dpcol + (size_t)l * nc;
       st = tpjb_reynolds_sensitivity(P->rey, P->dkx, P->dkz, P->dcx, NULL,

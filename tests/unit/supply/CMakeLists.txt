@@ -1,0 +1,2 @@
+# tests for unit/supply
+tpjb_test(test_supply SOURCES test_supply.c LABELS unit DEPS tpjb_supply)
