@@ -274,7 +274,7 @@ int tpjb__thd_tehd_step(tpjb_bearing *B, struct tpjb__thd *t, int it,
     const tpjb_energy_grid *g = tpjb_energy_grid_of(t->E[i]);
     nl[i] = (size_t)g->nx * g->nz;
     /* the face temperature where film and pad agree, for the frozen flow:
-     * (I - A J) d = S(q) - T_face, GMRES (docs/theory/tehd.md §1) */
+     * (I - A J) d = S(q) - T_face, SPGMR (docs/theory/tehd.md §1) */
     const double *q = tpjb_energy_pad_flux(t->E[i]);
     const int nn = (int)nl[i];
     memcpy(t->gq, q, sizeof(double) * nl[i]);
