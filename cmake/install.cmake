@@ -8,7 +8,7 @@ include(CMakePackageConfigHelpers)
 
 set(TPJB_MODULES tpjb_sweep tpjb_analysis tpjb_plot tpjb_output tpjb_input
     tpjb_rotor tpjb_dyncoef tpjb_bearing tpjb_pad tpjb_pivot tpjb_solid
-    tpjb_energy tpjb_reynolds tpjb_film tpjb_lubricant tpjb_core)
+    tpjb_supply tpjb_energy tpjb_reynolds tpjb_film tpjb_lubricant tpjb_core)
 file(WRITE ${PROJECT_BINARY_DIR}/tpjb_shared.c
      "/* libtpjb.so: every module library, linked whole. */\n"
      "#include \"tpjb/core.h\"\n"

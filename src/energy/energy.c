@@ -108,7 +108,18 @@ const double *tpjb_energy_solved(const tpjb_energy *e) { return e->Tn; }
 size_t tpjb_energy_size(const tpjb_energy *e) {
   return (size_t)e->nc * (size_t)e->ny;
 }
-double *tpjb_energy_temperature_mut(tpjb_energy *e) { return e->T; }
+int tpjb_energy_set_temperature(tpjb_energy *e, const double *T,
+                                tpjb_ctx *ctx) {
+  if (!e || !T)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "energy: NULL argument");
+  const size_t nl = tpjb_energy_size(e);
+  memcpy(e->T, T, nl * sizeof(double));
+  return TPJB_SUCCESS;
+}
+void tpjb_energy_relax(tpjb_energy *e, double omega) {
+  const size_t nl = tpjb_energy_size(e);
+  for (size_t m = 0; m < nl; m++) e->T[m] += omega * (e->Tn[m] - e->T[m]);
+}
 
 /* Neighbour of slice unknown n = k + ny i in a slot, or -1. */
 static int neighbour(const tpjb_energy *E, int n, int slot) {
@@ -400,8 +411,9 @@ static void layer_flows(tpjb_energy *E, const tpjb_energy_flow *F, double U) {
   for (int j = 0; j < nz; j++)
     for (int i = 0; i <= nx; i++) {
       int f = i + (nx + 1) * j;
-      double h = F->hx[f], kx = E->rhox[f] * E->a2x[f] * h * h * h;
-      double cx = E->rhox[f] * U * E->bx[f] * h;
+      double h = F->hx[f];
+      double kx = tpjb__film_poiseuille(E->rhox[f] * E->a2x[f], h);
+      double cx = tpjb__film_couette(E->rhox[f] * U * E->bx[f], h);
       double G = (cx - F->qx[f]) / kx; /* q = -kx G + cx */
       E->Gx[f] = G;
       double base = E->rhox[f] * h * E->dz;
@@ -413,7 +425,8 @@ static void layer_flows(tpjb_energy *E, const tpjb_energy_flow *F, double U) {
   for (int j = 0; j <= nz; j++)
     for (int i = 0; i < nx; i++) {
       int f = i + nx * j;
-      double h = F->hz[f], kz = E->rhoz[f] * E->a2z[f] * h * h * h;
+      double h = F->hz[f];
+      double kz = tpjb__film_poiseuille(E->rhoz[f] * E->a2z[f], h);
       double G = (E->g.half && j == 0) ? 0.0 : -F->qz[f] / kz;
       E->Gz[f] = G;
       double base = E->rhoz[f] * h * E->dx;
