@@ -6,7 +6,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(TPJB_MODULES tpjb_io tpjb_rotor tpjb_dyncoef tpjb_bearing tpjb_pad
+set(TPJB_MODULES tpjb_io tpjb_rotor tpjb_dyncoef tpjb_bearing tpjb_system tpjb_pad
     tpjb_pivot tpjb_solid tpjb_energy tpjb_reynolds tpjb_film tpjb_lubricant
     tpjb_core)
 file(WRITE ${PROJECT_BINARY_DIR}/tpjb_shared.c

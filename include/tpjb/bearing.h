@@ -13,13 +13,14 @@
 #include "tpjb/lubricant.h"
 #include "tpjb/pad.h"
 #include "tpjb/pivot.h"
+#include "tpjb/system.h"
 #include "tpjb/warnings.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define TPJB_MAX_PADS 16
+/* TPJB_MAX_PADS: system.h */
 
 typedef enum { TPJB_BEARING_TILTING_PAD = 0, TPJB_BEARING_FIXED } tpjb_bearing_type;
 typedef enum { TPJB_LEVEL_HD = 0, TPJB_LEVEL_THD, TPJB_LEVEL_TEHD } tpjb_level;
@@ -85,7 +86,37 @@ typedef struct {
                            even nz) and mirror; 0: always the whole length */
 } tpjb_mesh_params;
 
-/* Equilibrium solver controls (documented defaults in docs/theory). */
+/* Limits of the mechanical Newton iteration of the static equilibrium
+ * (docs/theory/equilibrium.md E2; case keys solver.newton.*, defaults in
+ * docs/user/input.md). */
+typedef struct {
+  double svd_cut;       /* singular values of the scaled Jacobian below
+                           svd_cut times the largest are dropped (the
+                           truncated-SVD step and its rank), 1e-10 */
+  double step_limit;    /* largest change of a film in one step, in bearing
+                           clearances C_b, and of a scaled tilt or pitch,
+                           0.5 */
+  int stall_iters;      /* stagnation: a residual that has not halved in
+                           this many iterations ... (1 to 63), 5 */
+  double stall_factor;  /* ... while above stall_factor tol hands over to
+                           the robust path, 1e3 */
+  double predict_step;  /* a first trial step below this (scaled) starts
+                           the pads' complementarity from the linearized
+                           pressure's cavitated set, 0.05 */
+  double freeze_residual; /* unloaded pads are frozen once the scaled
+                           residual is below this, 1e-4 */
+  double unloaded_tol;  /* a tilting pad whose film force is below this
+                           fraction of the largest force is unloaded, 1e-7 */
+  double armijo;        /* sufficient decrease of the line search:
+                           |r|^2 <= (1 - armijo alpha) |r0|^2, 1e-4 */
+} tpjb_newton_params;
+
+void tpjb_newton_params_default(tpjb_newton_params *p);
+
+/* Solver controls: the equilibrium's tolerances and limits (flat fields
+ * and the Newton sub-struct) and the THD outer iteration's; each further
+ * solver adds its own sub-struct here (documented defaults in
+ * docs/user/input.md, section solver). */
 typedef struct {
   double tol;           /* residual: max |R_k| / force scale, 1e-9 */
   double step_tol;      /* scaled Newton step, 1e-10 */
@@ -99,6 +130,7 @@ typedef struct {
                            1e-5 (paper 001's global relative error) */
   int thd_max_iter;     /* outer iterations, 200 */
   double thd_relax;     /* under-relaxation of T, (0, 1], 1 */
+  tpjb_newton_params newton; /* the mechanical Newton iteration */
 } tpjb_solver_params;
 
 /* TEHD (overview.md §6-§7, docs/theory/tehd.md): the pads' 3D finite-element
@@ -411,6 +443,11 @@ void tpjb_bearing_pad_state(const tpjb_bearing *b, int pad,
                             double q[TPJB_Q_COUNT]);
 void tpjb_bearing_pad_conditions(const tpjb_bearing *b, int pad,
                                  tpjb_pad_conditions *cond);
+/* The bearing as a system (system.h): its pads, with the base state set to
+ * the bearing's current state (journal, misalignment, pads), the film
+ * conditions and the load of the operating point. Borrowed, valid while
+ * the bearing lives; the next solve resets its state. */
+tpjb_system *tpjb_bearing_system(tpjb_bearing *b);
 
 #ifdef __cplusplus
 }

@@ -41,14 +41,8 @@ extern "C" {
 
 #define TPJB_DYNCOEF_MAX_DOFS (2 + 3 * TPJB_MAX_PADS)
 
-/* Kind of a degree of freedom. */
-typedef enum {
-  TPJB_DOF_X = 0, /* journal centre, m */
-  TPJB_DOF_Y,     /* journal centre, m */
-  TPJB_DOF_TILT,  /* pad tilt about the pivot, rad (film.h TPJB_Q_TILT) */
-  TPJB_DOF_PIVOT, /* radial pivot deflection, outward, m */
-  TPJB_DOF_PITCH  /* pad pitch, rad */
-} tpjb_dof_kind;
+/* Kind of a degree of freedom: tpjb_dof_kind of system.h (TPJB_DOF_X,
+ * TPJB_DOF_Y, TPJB_DOF_TILT, TPJB_DOF_PIVOT, TPJB_DOF_PITCH). */
 
 typedef struct {
   int pad_inertia;      /* 1 (default): pad mass and moments of inertia in

@@ -9,6 +9,7 @@
 #include "tpjb/solid.h"
 #include "tpjb/pivot.h"
 #include "tpjb/pad.h"
+#include "tpjb/system.h"
 #include "tpjb/bearing.h"
 #include "tpjb/dyncoef.h"
 #include "tpjb/rotor.h"

@@ -17,6 +17,11 @@ int tpjb__bearing_hold_pad(tpjb_bearing *b, int i, int hold);
 int tpjb__bearing_solve_mech(tpjb_bearing *b, tpjb_ctx *ctx,
                              tpjb_bearing_result *res);
 
+/* solver_params.c: check of solver.newton (TPJB_ERR_INPUT naming the key);
+ * stall_iters is at most TPJB__NEWTON_MAX_STALL (the residual history) */
+#define TPJB__NEWTON_MAX_STALL 63
+int tpjb__newton_params_check(const tpjb_newton_params *p, tpjb_ctx *ctx);
+
 /* thd.c: the coupled Reynolds-energy iteration (overview.md §4-§5) */
 int tpjb__thd_solve(tpjb_bearing *b, tpjb_ctx *ctx, tpjb_bearing_result *res);
 void tpjb__thd_destroy(tpjb_bearing *b);

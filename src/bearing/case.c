@@ -11,6 +11,7 @@
 
 #include "tpjb/bearing.h"
 #include "tpjb/lubricant.h"
+#include "bearing_impl.h"
 
 #define DEG(x) ((x)*180.0 / TPJB_PI)
 #define TWO_PI (2.0 * TPJB_PI)
@@ -89,6 +90,7 @@ void tpjb_case_default(tpjb_case *c) {
   c->solver.thd_tol = 1e-5;
   c->solver.thd_max_iter = 200;
   c->solver.thd_relax = 1.0;
+  tpjb_newton_params_default(&c->solver.newton);
   tpjb_tehd_params *t = &c->tehd;
   tpjb_material_preset("steel", &t->pad);
   t->babbitt_thickness = 0.0;
@@ -623,7 +625,7 @@ static int check_solver(const tpjb_case *c, tpjb_ctx *ctx) {
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "solver.max_backtrack: must be in [0, 100], got %d",
                       s->max_backtrack);
-  return TPJB_SUCCESS;
+  return tpjb__newton_params_check(&s->newton, ctx);
 }
 
 int tpjb_case_check(const tpjb_case *c, tpjb_ctx *ctx) {

@@ -27,9 +27,9 @@
 #include "tpjb/bearing.h"
 #include "bearing_impl.h"
 
-enum { VAR_JOURNAL_X, VAR_JOURNAL_Y, VAR_TILT, VAR_PIVOT, VAR_PITCH };
-
-#define MAX_VARS (2 + 3 * TPJB_MAX_PADS)
+/* The unknowns are the entries of a map of the bearing system (system.h);
+ * the residual and its Jacobian are the system's, scaled here. */
+#define MAX_VARS TPJB_SYSTEM_MAX_DOFS
 
 struct tpjb_bearing {
   tpjb_ctx *ctx;
@@ -56,12 +56,13 @@ struct tpjb_bearing {
   int seq_frozen[TPJB_MAX_PADS];
   double journal[2];                 /* e_X, e_Y */
   double pad_q[TPJB_MAX_PADS][3];    /* tilt, pivot deflection, pitch */
-  /* unknown map */
-  int nv;
-  int var_kind[MAX_VARS], var_pad[MAX_VARS];
-  double var_scale[MAX_VARS], res_scale[MAX_VARS];
+  /* the bearing system (system.h) on the pads, and the unknown map */
+  tpjb_system *sys;
+  tpjb_system_map map;
+  int nv;                            /* map.n */
   /* work */
   double J[MAX_VARS * MAX_VARS];
+  double F[MAX_VARS];                /* the system's residual, N or N m */
   double r[MAX_VARS], dx[MAX_VARS], x0[MAX_VARS], x[MAX_VARS];
   /* truncated-SVD Newton step (LAPACK dgesvd), workspace sized once at
    * create: no allocation in the iterations */
@@ -97,6 +98,7 @@ void tpjb_bearing_destroy(tpjb_bearing **b) {
   if (!b || !*b) return;
   tpjb_bearing *B = *b;
   tpjb__thd_destroy(B);
+  tpjb_system_destroy(&B->sys);
   for (int i = 0; i < B->n_pads; i++) tpjb_pad_destroy(&B->pads[i]);
   tpjb_lubricant_destroy(&B->lub);
   tpjb_free(B->ctx, B->lswork);
@@ -106,11 +108,6 @@ void tpjb_bearing_destroy(tpjb_bearing **b) {
 }
 
 const tpjb_case *tpjb_bearing_case(const tpjb_bearing *b) { return &b->c; }
-
-static int pad_index_dof(int kind) {
-  return kind == VAR_TILT ? TPJB_Q_TILT
-                          : kind == VAR_PIVOT ? TPJB_Q_PIVOT : TPJB_Q_PITCH;
-}
 
 /* HD film viscosity: at the supply temperature (docs/theory/README.md). */
 static double hd_viscosity(const tpjb_bearing *B) {
@@ -127,68 +124,36 @@ static double film_force_scale(const tpjb_bearing *B) {
          RC * RC;
 }
 
-/* Build the unknown map and scales for the current operating point. */
+/* Build the unknown map and scales for the current operating point: the
+ * system's map (system.h) of the journal unless it is given or held, and
+ * of every tilting pad that is neither frozen unloaded nor held. */
 static void build_map(tpjb_bearing *B) {
   const tpjb_case *c = &B->c;
-  const tpjb_pad_params *p0 = &c->bearing.pads[0];
-  double Cb = p0->Cp * (1.0 - p0->preload);
   double W = hypot(c->operating.load[0], c->operating.load[1]);
   double Fs = (!c->operating.given_position && W > 0.0) ? W
                                                         : film_force_scale(B);
   if (!(Fs > 0.0)) Fs = 1.0;
   B->force_scale = Fs;
-  int n = 0;
-  if (!c->operating.given_position && !B->journal_fixed) {
-    for (int d = 0; d < 2; d++) {
-      B->var_kind[n] = d == 0 ? VAR_JOURNAL_X : VAR_JOURNAL_Y;
-      B->var_pad[n] = -1;
-      B->var_scale[n] = Cb;
-      B->res_scale[n] = Fs;
-      n++;
-    }
-  }
-  for (int i = 0; i < B->n_pads; i++) {
-    const tpjb_pad_params *pp = &c->bearing.pads[i];
-    if (!pp->tilt_free || B->frozen[i]) continue;
-    double Rp = c->bearing.R + pp->Cp + pp->thickness;
-    B->var_kind[n] = VAR_TILT;
-    B->var_pad[n] = i;
-    B->var_scale[n] = pp->Cp / Rp;
-    B->res_scale[n] = Fs * c->bearing.R * pp->arc;
-    n++;
-    if (tpjb_pivot_is_flexible(&pp->pivot)) {
-      B->var_kind[n] = VAR_PIVOT;
-      B->var_pad[n] = i;
-      B->var_scale[n] = pp->Cp;
-      B->res_scale[n] = Fs;
-      n++;
-    }
-    if (pp->pitch_free) {
-      B->var_kind[n] = VAR_PITCH;
-      B->var_pad[n] = i;
-      B->var_scale[n] = pp->Cp / (0.5 * c->bearing.L);
-      B->res_scale[n] = Fs * 0.5 * c->bearing.L;
-      n++;
-    }
-  }
-  B->nv = n;
+  tpjb_system_map_spec spec;
+  memset(&spec, 0, sizeof spec);
+  spec.journal = !c->operating.given_position && !B->journal_fixed;
+  spec.force_scale = Fs;
+  for (int i = 0; i < B->n_pads; i++) spec.lock[i] = B->frozen[i] || B->held[i];
+  tpjb_system_map_build(B->sys, &spec, &B->map);
+  B->nv = B->map.n;
 }
 
 static double *state_slot(tpjb_bearing *B, int v) {
-  switch (B->var_kind[v]) {
-  case VAR_JOURNAL_X: return &B->journal[0];
-  case VAR_JOURNAL_Y: return &B->journal[1];
-  case VAR_TILT: return &B->pad_q[B->var_pad[v]][0];
-  case VAR_PIVOT: return &B->pad_q[B->var_pad[v]][1];
-  default: return &B->pad_q[B->var_pad[v]][2];
-  }
+  const tpjb_system_dof *d = &B->map.dof[v];
+  if (d->pad < 0) return &B->journal[d->kind == TPJB_DOF_X ? 0 : 1];
+  return &B->pad_q[d->pad][d->kind - TPJB_DOF_TILT];
 }
 
 static void get_x(tpjb_bearing *B, double *x) {
-  for (int v = 0; v < B->nv; v++) x[v] = *state_slot(B, v) / B->var_scale[v];
+  for (int v = 0; v < B->nv; v++) x[v] = *state_slot(B, v) / B->map.dof[v].x_scale;
 }
 static void set_x(tpjb_bearing *B, const double *x) {
-  for (int v = 0; v < B->nv; v++) *state_slot(B, v) = x[v] * B->var_scale[v];
+  for (int v = 0; v < B->nv; v++) *state_slot(B, v) = x[v] * B->map.dof[v].x_scale;
 }
 
 static void pad_state(const tpjb_bearing *B, int i, double q[TPJB_Q_COUNT]) {
@@ -208,6 +173,21 @@ static void conditions(const tpjb_bearing *B, tpjb_pad_conditions *cond) {
   cond->rho = tpjb_lubricant_density(B->lub, tpjb_operating_supply_temperature(&c->operating), NULL);
   cond->p_side = c->model.p_ambient;
   cond->p_cav = c->model.p_cav;
+}
+
+/* The system's base state, conditions and load from the bearing's. */
+static void sync_system(tpjb_bearing *B, const tpjb_pad_conditions *cond) {
+  tpjb_system_state st;
+  memset(&st, 0, sizeof st);
+  st.journal[0] = B->journal[0];
+  st.journal[1] = B->journal[1];
+  st.journal[2] = B->c.operating.misalignment[0];
+  st.journal[3] = B->c.operating.misalignment[1];
+  memcpy(st.pad, B->pad_q, sizeof B->pad_q);
+  tpjb_system_set_state(B->sys, &st);
+  tpjb_system_set_conditions(B->sys, cond);
+  const double W[4] = {B->c.operating.load[0], B->c.operating.load[1], 0.0, 0.0};
+  tpjb_system_set_load(B->sys, W, NULL, NULL);
 }
 
 /* Start of the journal on flexible pivots (E2): the pivot deflections
@@ -335,6 +315,8 @@ int tpjb_bearing_create(const tpjb_case *c, tpjb_ctx *ctx, tpjb_bearing **out) {
                               B->half, ctx, &B->pads[i]);
     if (st < 0) goto fail;
   }
+  st = tpjb_system_create(B->n_pads, B->pads, ctx, &B->sys);
+  if (st < 0) goto fail;
   {
     /* lift-off tilts (E3): work array for the film thickness at the points
      * of the largest pad; the zero-pressure family exists when the edge,
@@ -489,17 +471,12 @@ static int evaluate_pad(tpjb_bearing *B, int i, const tpjb_pad_conditions *cond,
   if (pp->tilt_free && B->frozen[i]) hold_unloaded(B, i);
   double q[TPJB_Q_COUNT];
   pad_state(B, i, q);
-  int st = tpjb_pad_evaluate(B->pads[i], q, NULL, cond,
-                             jac ? TPJB_PAD_JACOBIAN : 0, m, &B->ev[i], B->err);
-  if (st >= 0) B->evaluated[i] = 1;
-  if (st < 0) {
-    if (st == TPJB_ERR_NO_SOLUTION) {
-      char msg[1024];
-      snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(B->err));
-      TPJB_ERROR(B->err, st, "pad %d: %s", i + 1, msg);
-    }
-    return st;
-  }
+  tpjb_system_set_conditions(B->sys, cond);
+  int st = tpjb_system_pad_evaluate(B->sys, i, q, NULL,
+                                    jac ? TPJB_PAD_JACOBIAN : 0, m, &B->ev[i],
+                                    B->err);
+  if (st < 0) return st;
+  B->evaluated[i] = 1;
   double pg = pp->p_lead > pp->p_trail ? pp->p_lead : pp->p_trail;
   return free_pad && !(B->ev[i].p_max > pg + 1e-9 * fabs(pg) + 1e-300);
 }
@@ -510,65 +487,37 @@ static unsigned journal_mask(const tpjb_bearing *B) {
 }
 
 /* Evaluate every pad at the current state; fill the scaled residual r and,
- * when J != NULL, the scaled Jacobian (column-major nv x nv). Returns a
- * negative status on failure (closed film, Reynolds failure) and 1 when a
- * tilting pad lost its pressure (spurious branch). */
+ * when J != NULL, the scaled Jacobian (column-major nv x nv): the system's
+ * residual F and dF/dx (system.h, equilibrium.md E1) on the unknown map,
+ * r_v = F_v / f_v and J_vw = dF_v/dx_w x_w / f_v with the map's scales.
+ * Returns a negative status on failure (closed film, Reynolds failure) and
+ * 1 when a tilting pad lost its pressure (spurious branch). */
 static int evaluate(tpjb_bearing *B, double *r, double *J) {
   const tpjb_case *c = &B->c;
   tpjb_pad_conditions cond;
   conditions(B, &cond);
-  const unsigned mask = journal_mask(B);
+  for (int i = 0; i < B->n_pads; i++)
+    if (c->bearing.pads[i].tilt_free && B->frozen[i]) hold_unloaded(B, i);
+  sync_system(B, &cond);
+  int st = tpjb_system_residual(B->sys, &B->map, NULL, NULL, 0.0, B->F, J,
+                                NULL, B->ev, B->err);
+  if (st < 0) return st;
   int lost = 0;
   for (int i = 0; i < B->n_pads; i++) {
-    int st = evaluate_pad(B, i, &cond, J != NULL, mask);
-    if (st < 0) return st;
-    if (st == 1) lost = 1;
+    const tpjb_pad_params *pp = &c->bearing.pads[i];
+    B->evaluated[i] = 1;
+    double pg = pp->p_lead > pp->p_trail ? pp->p_lead : pp->p_trail;
+    if (pp->tilt_free && !B->frozen[i] &&
+        !(B->ev[i].p_max > pg + 1e-9 * fabs(pg) + 1e-300))
+      lost = 1;
   }
   const int nv = B->nv;
-  for (int v = 0; v < nv; v++) {
-    int kind = B->var_kind[v], i = B->var_pad[v];
-    double val;
-    if (kind == VAR_JOURNAL_X || kind == VAR_JOURNAL_Y) {
-      int k = kind == VAR_JOURNAL_X ? TPJB_Q_EX : TPJB_Q_EY;
-      val = c->operating.load[kind == VAR_JOURNAL_X ? 0 : 1];
-      for (int p = 0; p < B->n_pads; p++) val += B->ev[p].Q[k];
-    } else {
-      int k = pad_index_dof(kind);
-      val = B->ev[i].Q[k];
-      if (kind == VAR_PIVOT)
-        val -= tpjb_pivot_force(&c->bearing.pads[i].pivot, B->pad_q[i][1],
-                                NULL);
-    }
-    r[v] = val / B->res_scale[v];
-  }
-  if (J) {
-    for (int v = 0; v < nv; v++) {     /* row: residual v */
-      int kind = B->var_kind[v], i = B->var_pad[v];
-      for (int w = 0; w < nv; w++) {   /* column: unknown w */
-        int kw = B->var_kind[w], iw = B->var_pad[w];
-        int l = kw == VAR_JOURNAL_X ? TPJB_Q_EX
-                : kw == VAR_JOURNAL_Y ? TPJB_Q_EY : pad_index_dof(kw);
-        double d = 0.0;
-        if (kind == VAR_JOURNAL_X || kind == VAR_JOURNAL_Y) {
-          int k = kind == VAR_JOURNAL_X ? TPJB_Q_EX : TPJB_Q_EY;
-          if (iw < 0) {
-            for (int p = 0; p < B->n_pads; p++) d += B->ev[p].dQdq[k][l];
-          } else {
-            d = B->ev[iw].dQdq[k][l];
-          }
-        } else {
-          int k = pad_index_dof(kind);
-          if (iw < 0 || iw == i) d = B->ev[i].dQdq[k][l];
-          if (kind == VAR_PIVOT && w == v) {
-            double kp;
-            tpjb_pivot_force(&c->bearing.pads[i].pivot, B->pad_q[i][1], &kp);
-            d -= kp;
-          }
-        }
-        J[v + nv * w] = d * B->var_scale[w] / B->res_scale[v];
-      }
-    }
-  }
+  for (int v = 0; v < nv; v++) r[v] = B->F[v] / B->map.dof[v].f_scale;
+  if (J)
+    for (int w = 0; w < nv; w++)
+      for (int v = 0; v < nv; v++)
+        J[v + nv * w] = J[v + nv * w] * B->map.dof[w].x_scale /
+                        B->map.dof[v].f_scale;
   return lost;
 }
 
@@ -674,8 +623,8 @@ static long total_factorizations(const tpjb_bearing *B) {
   return n;
 }
 
-/* A tilting pad whose film force is negligible (below 1e-7 of the force
- * scale) is unloaded: its tilt is then indeterminate (overview.md §10; e.g.
+/* A tilting pad whose film force is negligible (below
+ * solver.newton.unloaded_tol, 1e-7, of the force scale) is unloaded: its tilt is then indeterminate (overview.md §10; e.g.
  * the upper pads of a bearing without preload), and Newton only creeps
  * towards the degenerate root. Hold its degrees of freedom at their values
  * and drop them from the unknowns; the pad is reported unloaded. Returns
@@ -690,7 +639,7 @@ static int freeze_unloaded(tpjb_bearing *B) {
   int nf = 0;
   for (int i = 0; i < B->n_pads; i++) {
     if (!c->bearing.pads[i].tilt_free || B->frozen[i]) continue;
-    if (fabs(B->ev[i].Q[TPJB_Q_PIVOT]) < 1e-7 * Fs) {
+    if (fabs(B->ev[i].Q[TPJB_Q_PIVOT]) < c->solver.newton.unloaded_tol * Fs) {
       B->frozen[i] = 1;
       if (tpjb_pivot_is_flexible(&c->bearing.pads[i].pivot))
         B->pad_q[i][1] = tpjb_pivot_deflection(&c->bearing.pads[i].pivot, 0.0);
@@ -707,11 +656,9 @@ static void predict_sets(tpjb_bearing *B, double alpha) {
   for (int i = 0; i < B->n_pads; i++) {
     double dq[TPJB_Q_COUNT] = {0};
     for (int v = 0; v < B->nv; v++) {
-      int kind = B->var_kind[v];
-      double d = alpha * B->dx[v] * B->var_scale[v];
-      if (kind == VAR_JOURNAL_X) dq[TPJB_Q_EX] = d;
-      else if (kind == VAR_JOURNAL_Y) dq[TPJB_Q_EY] = d;
-      else if (B->var_pad[v] == i) dq[pad_index_dof(kind)] = d;
+      const tpjb_system_dof *dv = &B->map.dof[v];
+      double d = alpha * B->dx[v] * dv->x_scale;
+      if (dv->pad < 0 || dv->pad == i) dq[dv->kind] = d; /* kind = film q */
     }
     tpjb_pad_predict(B->pads[i], dq);
   }
@@ -730,7 +677,7 @@ static lapack_int newton_step(tpjb_bearing *B) {
                                         n, B->sv, B->U, n, B->VT, n,
                                         B->lswork, B->lslwork);
   if (info != 0) return info;
-  double smax = B->sv[0], cut = 1e-10 * smax;
+  double smax = B->sv[0], cut = B->c.solver.newton.svd_cut * smax;
   int rank = 0;
   for (int k = 0; k < n; k++) { /* tmp = Sigma^+ U^T (-r) */
     double d = 0;
@@ -747,8 +694,7 @@ static lapack_int newton_step(tpjb_bearing *B) {
   /* null-space completion: minimize the journal components of x + dx */
   int nj = 0, jv[2];
   for (int v = 0; v < n && nj < 2; v++)
-    if (B->var_kind[v] == VAR_JOURNAL_X || B->var_kind[v] == VAR_JOURNAL_Y)
-      jv[nj++] = v;
+    if (B->map.dof[v].pad < 0) jv[nj++] = v;
   if (rank < n && nj > 0) {
     get_x(B, B->x0);
     for (int k = rank; k < n; k++) {
@@ -770,12 +716,11 @@ static lapack_int newton_step(tpjb_bearing *B) {
 }
 
 /* Step limit (E2): the largest change of a film a Newton step may make, in
- * bearing clearances. */
-#define STEP_LIMIT 0.5
-/* Stagnation (E2): a residual above STALL_FACTOR tol that has not halved
- * in STALL_ITERS iterations hands over to the robust path. */
-#define STALL_FACTOR 1e3
-#define STALL_ITERS 5
+ * bearing clearances: solver.newton.step_limit (0.5), for the coupled and
+ * the robust iteration (B is the bearing in both). Stagnation (E2): a
+ * residual above solver.newton.stall_factor tol that has not halved in
+ * solver.newton.stall_iters iterations hands over to the robust path. */
+#define STEP_LIMIT (B->c.solver.newton.step_limit)
 /* The robust path's end state is polished by the coupled iteration (which
  * must then reach tol) when its residual is at most this (E4). */
 #define POLISH_RESIDUAL 1e-6
@@ -837,6 +782,7 @@ static int newton(tpjb_bearing *B, tpjb_ctx *ctx, double tol, int max_iter,
                   int allow_freeze, double *hist, int *iters, double *rnorm_out,
                   long *evals) {
   const tpjb_solver_params *sp = &B->c.solver;
+  const tpjb_newton_params *np = &sp->newton;
   int nv = B->nv, it = 0, st;
   double rnorm = INFINITY;
   st = evaluate(B, B->r, B->J);
@@ -852,21 +798,23 @@ static int newton(tpjb_bearing *B, tpjb_ctx *ctx, double tol, int max_iter,
   }
   rnorm = max_abs(B->r, nv);
   double rconv = conv_norm(B, B->r, nv); /* the convergence measure */
-  double recent[6]; /* residuals of the last iterations (stagnation) */
+  double recent[TPJB__NEWTON_MAX_STALL + 1]; /* last residuals (stagnation) */
+  const int nrec = TPJB__NEWTON_MAX_STALL + 1;
   for (it = 0; it < max_iter; it++) {
     if (hist && it < 64) hist[it] = rconv;
     if (rconv <= tol) break;
-    /* stagnation: not halved in 5 iterations far from convergence (a pad
-     * stuck near a spurious branch); the robust path takes over (E2) */
-    if (it >= STALL_ITERS && rnorm > STALL_FACTOR * tol &&
-        rnorm > 0.5 * recent[(it - STALL_ITERS) % 6]) {
+    /* stagnation: not halved in stall_iters iterations far from
+     * convergence (a pad stuck near a spurious branch); the robust path
+     * takes over (E2) */
+    if (it >= np->stall_iters && rnorm > np->stall_factor * tol &&
+        rnorm > 0.5 * recent[(it - np->stall_iters) % nrec]) {
       st = TPJB_ERROR(ctx, TPJB_ERR_NOT_CONVERGED,
                       "no progress at iteration %d, residual %.3g", it, rnorm);
       break;
     }
-    recent[it % 6] = rnorm;
+    recent[it % nrec] = rnorm;
     /* Newton step J dx = -r by truncated SVD (singular values below
-     * 1e-10 of the largest dropped), see newton_step. */
+     * svd_cut, 1e-10, of the largest dropped), see newton_step. */
     lapack_int info = newton_step(B);
     if (info != 0) {
       st = TPJB_ERROR(ctx, TPJB_ERR_NOT_CONVERGED,
@@ -878,11 +826,11 @@ static int newton(tpjb_bearing *B, tpjb_ctx *ctx, double tol, int max_iter,
      * deflections, film_step) and on the scaled tilts and pitches */
     double dmax = 0.0, de[2] = {0.0, 0.0}, du[TPJB_MAX_PADS] = {0.0};
     for (int v = 0; v < nv; v++) {
-      const double d = B->dx[v] * B->var_scale[v];
-      switch (B->var_kind[v]) {
-      case VAR_JOURNAL_X: de[0] = d; break;
-      case VAR_JOURNAL_Y: de[1] = d; break;
-      case VAR_PIVOT: du[B->var_pad[v]] = d; break;
+      const double d = B->dx[v] * B->map.dof[v].x_scale;
+      switch (B->map.dof[v].kind) {
+      case TPJB_DOF_X: de[0] = d; break;
+      case TPJB_DOF_Y: de[1] = d; break;
+      case TPJB_DOF_PIVOT: du[B->map.dof[v].pad] = d; break;
       default: dmax = fmax(dmax, fabs(B->dx[v]));
       }
     }
@@ -896,12 +844,12 @@ static int newton(tpjb_bearing *B, tpjb_ctx *ctx, double tol, int max_iter,
       /* near convergence the linearized pressure predicts the cells that
        * cavitate; far from it, it is a worse start than the last set
        * (measured: more active-set iterations) */
-      if (bt == 0 && alpha * dmax < 0.05) predict_sets(B, alpha);
+      if (bt == 0 && alpha * dmax < np->predict_step) predict_sets(B, alpha);
       set_x(B, B->x);
       st = evaluate(B, B->r, B->J);
       (*evals)++;
       if (st < 0 && st != TPJB_ERR_NO_SOLUTION) break;
-      if (st == 0 && sumsq(B->r, nv) <= (1.0 - 1e-4 * alpha) * phi0) {
+      if (st == 0 && sumsq(B->r, nv) <= (1.0 - np->armijo * alpha) * phi0) {
         accepted = 1;
         break;
       }
@@ -919,7 +867,8 @@ static int newton(tpjb_bearing *B, tpjb_ctx *ctx, double tol, int max_iter,
       break;
     }
     st = 0;
-    if (allow_freeze && max_abs(B->r, nv) < 1e-4 && freeze_unloaded(B)) {
+    if (allow_freeze && max_abs(B->r, nv) < np->freeze_residual &&
+        freeze_unloaded(B)) {
       nv = B->nv; /* fewer unknowns: re-evaluate */
       st = evaluate(B, B->r, B->J);
       (*evals)++;
@@ -1328,7 +1277,7 @@ static int journal_step(tpjb_bearing *B, double K[2][2], const double r[2],
     return 0;
   int rank = 0;
   for (int k = 0; k < 2; k++) {
-    if (!(s[k] > 1e-10 * s[0])) continue;
+    if (!(s[k] > B->c.solver.newton.svd_cut * s[0])) continue;
     rank++;
     double t = -(U[0 + 2 * k] * r[0] + U[1 + 2 * k] * r[1]) / s[k];
     de[0] += VT[k + 2 * 0] * t;
@@ -2373,4 +2322,10 @@ void tpjb_bearing_pad_conditions(const tpjb_bearing *b, int pad,
                                  tpjb_pad_conditions *cond) {
   (void)pad;
   conditions(b, cond);
+}
+tpjb_system *tpjb_bearing_system(tpjb_bearing *b) {
+  tpjb_pad_conditions cond;
+  conditions(b, &cond);
+  sync_system(b, &cond);
+  return b->sys;
 }

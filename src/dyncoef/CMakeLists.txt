@@ -1,2 +1,2 @@
-tpjb_module(dyncoef SOURCES coefficients.c inertia.c stability.c
+tpjb_module(dyncoef SOURCES coefficients.c stability.c
             DEPS tpjb_bearing tpjb_lapacke)

@@ -1,15 +1,13 @@
 /* tpjb dyncoef: full and reduced dynamic coefficients.  overview.md §8.2;
  * docs/theory/coefficients.md eq. D1-D4.
  *
- * The generalized forces on the bearing's degrees of freedom are
- *   F_X = sum_i Q_EX,i,  F_Y = sum_i Q_EY,i          (film force on the journal)
- *   F_tilt,i = Q_TILT,i,  F_pitch,i = Q_PITCH,i      (moments on pad i)
- *   F_pivot,i = Q_PIVOT,i - F_pivot(u_i)             (film push minus pivot reaction)
- * (pad.h: Q_k = int p dh/dq_k dA, by virtual work), so that
- *   K = -dF/dq,  C = -dF/dqdot,
- * both from one evaluation of each pad with its exact derivatives. Pads
- * couple only through the journal: K_pp, C_pp, M_pp are block diagonal
- * by pad, and the reduction eliminates one pad block (at most 3 x 3) at a
+ * The generalized forces on the bearing's degrees of freedom and their
+ * Jacobians are the bearing system's (system.h, docs/theory/
+ * coefficients.md D1): K = -dF/dx, C = -dF/dx', M its pad mass matrix, at
+ * the equilibrium, on the journal and the loaded tilting pads' free
+ * coordinates. Pads couple only through the journal: K_pp, C_pp, M_pp are
+ * block diagonal by pad, and the reduction eliminates one pad block (at
+ * most 3 x 3) at a
  * time with LAPACK zgesv on stack arrays. */
 #include <complex.h>
 #include <lapacke.h>
@@ -26,26 +24,15 @@ void tpjb_dyncoef_params_default(tpjb_dyncoef_params *p) {
   p->unloaded_tol = 1e-7;
 }
 
-/* Film DOF (film.h) of a pad DOF kind. */
-static int q_index(tpjb_dof_kind k) {
-  return k == TPJB_DOF_TILT ? TPJB_Q_TILT
-         : k == TPJB_DOF_PIVOT ? TPJB_Q_PIVOT
-         : k == TPJB_DOF_PITCH ? TPJB_Q_PITCH
-         : k == TPJB_DOF_X ? TPJB_Q_EX : TPJB_Q_EY;
-}
-
-static const char *kind_suffix(tpjb_dof_kind k) {
-  return k == TPJB_DOF_TILT ? "tilt" : k == TPJB_DOF_PIVOT ? "pivot" : "pitch";
-}
-
-static void add_dof(tpjb_dyncoef_full *f, tpjb_dof_kind k, int pad) {
-  int d = f->n++;
-  f->kind[d] = k;
-  f->pad[d] = pad;
-  if (pad < 0) snprintf(f->name[d], sizeof f->name[d], "%s", k == TPJB_DOF_X ? "X" : "Y");
-  else /* pad < TPJB_MAX_PADS: at most "pad16.pivot" */
-    snprintf(f->name[d], sizeof f->name[d], "pad%d.%s", (pad % 100) + 1,
-             kind_suffix(k));
+void tpjb_dyncoef_pad_inertia(const tpjb_pad_params *pp, double R, double L,
+                              int direction, double *m, double *J_tilt,
+                              double *J_pitch, double *m_tp) {
+  tpjb_pad_inertia in;
+  tpjb_system_pad_inertia(pp, R, L, direction, &in);
+  if (m) *m = in.m;
+  if (J_tilt) *J_tilt = in.J_tilt;
+  if (J_pitch) *J_pitch = in.J_pitch;
+  if (m_tp) *m_tp = in.m_tp;
 }
 
 int tpjb_dyncoef_compute(tpjb_bearing *b, const tpjb_dyncoef_params *p,
@@ -67,120 +54,73 @@ int tpjb_dyncoef_compute(tpjb_bearing *b, const tpjb_dyncoef_params *p,
   f->level = c->model.level;
   f->n_pads = np;
 
-  /* One evaluation per pad with all its derivatives (journal DOFs and the
-   * pad's own free DOFs). */
-  tpjb_pad_eval ev;
-  double dQ[TPJB_MAX_PADS][TPJB_Q_COUNT][TPJB_Q_COUNT];   /* dQ_k/dq_l */
-  double dQd[TPJB_MAX_PADS][TPJB_Q_COUNT][TPJB_Q_COUNT];  /* dQ_k/dqdot_l */
-  double Qpiv[TPJB_MAX_PADS];
-  unsigned masks[TPJB_MAX_PADS];
-  long fact0 = 0, fact1 = 0;
-  for (int i = 0; i < np; i++) {
-    const tpjb_pad_params *pp = &c->bearing.pads[i];
-    unsigned m = (1u << TPJB_Q_EX) | (1u << TPJB_Q_EY);
-    if (pp->tilt_free) {
-      m |= 1u << TPJB_Q_TILT;
-      if (tpjb_pivot_is_flexible(&pp->pivot)) m |= 1u << TPJB_Q_PIVOT;
-      if (pp->pitch_free) m |= 1u << TPJB_Q_PITCH;
-    }
-    masks[i] = m;
-    tpjb_pad *pad = tpjb_bearing_pad(b, i);
-    double q[TPJB_Q_COUNT];
-    tpjb_pad_conditions cond;
-    tpjb_bearing_pad_state(b, i, q);
-    tpjb_bearing_pad_conditions(b, i, &cond);
-    fact0 += tpjb_pad_reynolds_stats(pad)->factorizations;
-    int st = tpjb_pad_evaluate(pad, q, NULL, &cond,
-                               TPJB_PAD_JACOBIAN | TPJB_PAD_DAMPING, m, &ev, ctx);
-    fact1 += tpjb_pad_reynolds_stats(pad)->factorizations;
-    if (st < 0) {
-      char msg[1024];
-      snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(ctx));
-      return TPJB_ERROR(ctx, st, "dynamic coefficients: pad %d: %s", i + 1, msg);
-    }
-    memcpy(dQ[i], ev.dQdq, sizeof dQ[i]);
-    memcpy(dQd[i], ev.dQdqdot, sizeof dQd[i]);
-    Qpiv[i] = ev.Q[TPJB_Q_PIVOT];
+  /* The bearing system at the equilibrium (system.h): the journal and
+   * every tilting pad's free coordinates (pads held by the THD iteration
+   * are fixed in the case), with dF/dx and dF/dx' from one evaluation of
+   * each pad: K = -dF/dx, C = -dF/dx' (eq. D1-D3). */
+  tpjb_system *S = tpjb_bearing_system(b);
+  tpjb_system_map_spec spec;
+  memset(&spec, 0, sizeof spec);
+  spec.journal = 1;
+  for (int i = 0; i < np; i++) spec.lock[i] = !c->bearing.pads[i].tilt_free;
+  tpjb_system_map map;
+  tpjb_system_map_build(S, &spec, &map);
+  const int N = map.n;
+  /* n x n column-major in fixed buffers (no allocation, as before) */
+  enum { NM = TPJB_SYSTEM_MAX_DOFS * TPJB_SYSTEM_MAX_DOFS };
+  double dFdx[NM], dFdxd[NM], Mf[NM];
+  tpjb_pad_eval ev[TPJB_MAX_PADS];
+  const long fact0 = tpjb_system_factorizations(S);
+  int st = tpjb_system_residual(S, &map, NULL, NULL, 0.0, NULL, dFdx, dFdxd,
+                                ev, ctx);
+  f->factorizations = tpjb_system_factorizations(S) - fact0;
+  if (st < 0) {
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(ctx));
+    return TPJB_ERROR(ctx, st, "dynamic coefficients: %s", msg);
   }
-  f->factorizations = fact1 - fact0;
 
   /* Unloaded tilting pads (the equilibrium's criterion, equilibrium.md E2)
-   * have no tilt stiffness: leave them out. */
+   * have no tilt stiffness: leave them out. Pad inertia about the pivot,
+   * eq. D5-D8, with the parameters' moments of inertia. */
   double Fs = hypot(c->operating.load[0], c->operating.load[1]);
   if (c->operating.given_position) Fs = 0.0;
-  for (int i = 0; i < np; i++) Fs = fmax(Fs, fabs(Qpiv[i]));
-  add_dof(f, TPJB_DOF_X, -1);
-  add_dof(f, TPJB_DOF_Y, -1);
+  for (int i = 0; i < np; i++) Fs = fmax(Fs, fabs(ev[i].Q[TPJB_Q_PIVOT]));
+  tpjb_pad_inertia inertia[TPJB_MAX_PADS];
   for (int i = 0; i < np; i++) {
-    const tpjb_pad_params *pp = &c->bearing.pads[i];
-    if (!pp->tilt_free) continue;
-    tpjb_dyncoef_pad_inertia(pp, c->bearing.R, c->bearing.L,
-                             c->operating.direction, &f->pad_mass[i],
-                             &f->pad_J_tilt[i], &f->pad_J_pitch[i],
-                             &f->pad_m_tilt_pivot[i]);
-    if (pp->J_tilt > 0.0) f->pad_J_tilt[i] = pp->J_tilt; /* from the case */
-    if (pp->J_pitch > 0.0) f->pad_J_pitch[i] = pp->J_pitch;
-    if (p->J_tilt[i] > 0.0) f->pad_J_tilt[i] = p->J_tilt[i];
-    if (p->J_pitch[i] > 0.0) f->pad_J_pitch[i] = p->J_pitch[i];
-    if (!(fabs(Qpiv[i]) >= p->unloaded_tol * Fs) || !(Fs > 0.0)) {
+    memset(&inertia[i], 0, sizeof inertia[i]);
+    if (!c->bearing.pads[i].tilt_free) continue;
+    tpjb_system_inertia(S, i, &inertia[i]);
+    if (p->J_tilt[i] > 0.0) inertia[i].J_tilt = p->J_tilt[i];
+    if (p->J_pitch[i] > 0.0) inertia[i].J_pitch = p->J_pitch[i];
+    f->pad_mass[i] = inertia[i].m;
+    f->pad_J_tilt[i] = inertia[i].J_tilt;
+    f->pad_J_pitch[i] = inertia[i].J_pitch;
+    f->pad_m_tilt_pivot[i] = inertia[i].m_tp;
+    if (!(fabs(ev[i].Q[TPJB_Q_PIVOT]) >= p->unloaded_tol * Fs) || !(Fs > 0.0))
       f->pad_dropped[i] = 1;
-      continue;
-    }
-    add_dof(f, TPJB_DOF_TILT, i);
-    if (masks[i] & (1u << TPJB_Q_PIVOT)) add_dof(f, TPJB_DOF_PIVOT, i);
-    if (masks[i] & (1u << TPJB_Q_PITCH)) add_dof(f, TPJB_DOF_PITCH, i);
   }
-
-  /* Assembly, eq. D2-D3. */
+  if (p->pad_inertia) tpjb_system_mass(S, &map, inertia, Mf);
+  else memset(Mf, 0, sizeof(double) * (size_t)(N * N));
+  int sel[TPJB_SYSTEM_MAX_DOFS];
+  for (int v = 0; v < N; v++) {
+    const tpjb_system_dof *d = &map.dof[v];
+    if (d->pad >= 0 && f->pad_dropped[d->pad]) continue;
+    const int r = f->n++;
+    sel[r] = v;
+    f->kind[r] = d->kind;
+    f->pad[r] = d->pad;
+    snprintf(f->name[r], sizeof f->name[r], "%s", d->name);
+  }
+  /* row-major, eq. D2-D3 */
   const int n = f->n;
-  for (int r = 0; r < n; r++) {
-    const int kr = q_index(f->kind[r]), ir = f->pad[r];
-    for (int s = 0; s < n; s++) {
-      const int ks = q_index(f->kind[s]), is = f->pad[s];
-      double k = 0.0, cc = 0.0;
-      if (ir < 0 && is < 0) { /* journal-journal: every pad */
-        for (int i = 0; i < np; i++) {
-          k -= dQ[i][kr][ks];
-          cc -= dQd[i][kr][ks];
-        }
-      } else if (ir < 0) {    /* journal row, pad column */
-        k = -dQ[is][kr][ks];
-        cc = -dQd[is][kr][ks];
-      } else if (is < 0 || is == ir) { /* pad row: its own film only */
-        k = -dQ[ir][kr][ks];
-        cc = -dQd[ir][kr][ks];
-        if (r == s && f->kind[r] == TPJB_DOF_PIVOT) {
-          double kp = 0.0; /* pivot reaction, pivot.h */
-          double q[TPJB_Q_COUNT];
-          tpjb_bearing_pad_state(b, ir, q);
-          tpjb_pivot_force(&c->bearing.pads[ir].pivot, q[TPJB_Q_PIVOT], &kp);
-          k += kp;
-        }
-      }
-      f->K[r * n + s] = k;
-      f->C[r * n + s] = cc;
+  for (int r = 0; r < n; r++)
+    for (int q = 0; q < n; q++) {
+      const int a = sel[r] + N * sel[q];
+      f->K[r * n + q] = -dFdx[a];
+      f->C[r * n + q] = -dFdxd[a];
+      f->M[r * n + q] = Mf[a];
     }
-  }
-  /* Pad inertia about the pivot, eq. D5-D8. */
-  if (p->pad_inertia) {
-    for (int r = 0; r < n; r++) {
-      const int ir = f->pad[r];
-      if (ir < 0) continue;
-      for (int s = 0; s < n; s++) {
-        if (f->pad[s] != ir) continue;
-        tpjb_dof_kind a = f->kind[r], e = f->kind[s];
-        double m = 0.0;
-        if (a == e) {
-          m = a == TPJB_DOF_TILT ? f->pad_J_tilt[ir]
-              : a == TPJB_DOF_PIVOT ? f->pad_mass[ir] : f->pad_J_pitch[ir];
-        } else if ((a == TPJB_DOF_TILT && e == TPJB_DOF_PIVOT) ||
-                   (a == TPJB_DOF_PIVOT && e == TPJB_DOF_TILT)) {
-          m = f->pad_m_tilt_pivot[ir];
-        }
-        f->M[r * n + s] = m;
-      }
-    }
-  }
   f->time = tpjb_wall_time() - t0;
   return TPJB_SUCCESS;
 }

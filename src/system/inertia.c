@@ -1,4 +1,4 @@
-/* tpjb dyncoef: mass properties of a pad about its pivot.  overview.md §6;
+/* tpjb system: mass properties of a pad about its pivot.  overview.md §6;
  * docs/theory/coefficients.md eq. D5-D8.
  *
  * The pad is an annular sector, radii r1 = R + C_p (face) to r2 = r1 + t_p
@@ -27,7 +27,7 @@
  * integrands on at most 2 pi). */
 #include <math.h>
 
-#include "dyncoef_impl.h"
+#include "tpjb/system.h"
 
 /* int_a^b 2 sin^2(psi/2) dpsi and int_a^b 4 sin^4(psi/2) dpsi */
 static void angular(double a, double b, double *G1, double *G2) {
@@ -51,9 +51,8 @@ static void angular(double a, double b, double *G1, double *G2) {
   *G2 = h * s2;
 }
 
-void tpjb_dyncoef_pad_inertia(const tpjb_pad_params *pp, double R, double L,
-                              int direction, double *m_out, double *J_tilt,
-                              double *J_pitch, double *m_tp) {
+void tpjb_system_pad_inertia(const tpjb_pad_params *pp, double R, double L,
+                             int direction, tpjb_pad_inertia *out) {
   const double beta = pp->arc, t = pp->thickness;
   const double r1 = R + pp->Cp, r2 = r1 + t;
   const int s = direction >= 0 ? 1 : -1;
@@ -79,8 +78,8 @@ void tpjb_dyncoef_pad_inertia(const tpjb_pad_params *pp, double R, double L,
     Jp *= f;
     mtp *= f;
   }
-  if (m_out) *m_out = m;
-  if (J_tilt) *J_tilt = Jt;
-  if (J_pitch) *J_pitch = Jp;
-  if (m_tp) *m_tp = mtp;
+  out->m = m;
+  out->J_tilt = Jt;
+  out->J_pitch = Jp;
+  out->m_tp = mtp;
 }
