@@ -112,13 +112,21 @@ int tpjb_dyncoef_compute(tpjb_bearing *b, const tpjb_dyncoef_params *p,
     f->pad[r] = d->pad;
     snprintf(f->name[r], sizeof f->name[r], "%s", d->name);
   }
-  /* row-major, eq. D2-D3 */
+  /* row-major, eq. D2-D3; the signs of zeros as the sums give them (a
+   * pad's coupling to another pad is +0, a sum over pads starts at +0) */
   const int n = f->n;
   for (int r = 0; r < n; r++)
     for (int q = 0; q < n; q++) {
       const int a = sel[r] + N * sel[q];
-      f->K[r * n + q] = -dFdx[a];
-      f->C[r * n + q] = -dFdxd[a];
+      const int ir = f->pad[r], iq = f->pad[q];
+      const int from0 = (ir < 0 && iq < 0) ||
+                        (r == q && f->kind[r] == TPJB_DOF_PIVOT);
+      if (ir >= 0 && iq >= 0 && ir != iq) {
+        f->K[r * n + q] = f->C[r * n + q] = 0.0;
+      } else {
+        f->K[r * n + q] = from0 ? 0.0 - dFdx[a] : -dFdx[a];
+        f->C[r * n + q] = ir < 0 && iq < 0 ? 0.0 - dFdxd[a] : -dFdxd[a];
+      }
       f->M[r * n + q] = Mf[a];
     }
   f->time = tpjb_wall_time() - t0;
