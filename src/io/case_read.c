@@ -1709,6 +1709,7 @@ static const key mesh_keys[] = {
      TPJB_QTY_NONE, 0, 0, NULL}};
 static const section mesh_section = SECTION(mesh_keys, 0, NULL);
 
+#include "schema_solver.inc" /* solver.newton */
 static const key solver_keys[] = {
     NUM("tol", case_in, c.solver.tol, TPJB_QTY_NONE, 0, 1, LO_OPEN | HI_OPEN),
     NUM("step_tol", case_in, c.solver.step_tol, TPJB_QTY_NONE, 0, 1,
@@ -1721,7 +1722,7 @@ static const key solver_keys[] = {
         LO_OPEN | HI_OPEN),
     INT("thd_max_iter", case_in, c.solver.thd_max_iter, 1, 10000, 0),
     NUM("thd_relax", case_in, c.solver.thd_relax, TPJB_QTY_NONE, 0, 1,
-        LO_OPEN)};
+        LO_OPEN), SOLVER_NEWTON_KEY};
 static const section solver_section = SECTION(solver_keys, 0, NULL);
 
 /* ---- tehd (pad finite elements, growths) -----------------------------------
