@@ -16,7 +16,7 @@ function(tpjb_test name)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(m core lubricant film reynolds energy solid pivot pad bearing dyncoef io)
+foreach(m core lubricant film reynolds energy solid pivot pad system bearing dyncoef io)
   add_subdirectory(unit/${m})
 endforeach()
 add_subdirectory(unit/rotor)
