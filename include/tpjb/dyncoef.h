@@ -9,8 +9,9 @@
  *
  *     dF = -K dq - C dq/dt,   K = -dF/dq (+ pivot stiffness),  C = -dF/dqdot
  *
- * from the Reynolds sensitivities of the equilibrium's factorization
- * (tpjb_pad_evaluate with TPJB_PAD_JACOBIAN | TPJB_PAD_DAMPING). With the
+ * from the Reynolds sensitivities of the equilibrium's factorization: the
+ * Jacobians of the bearing system's residual (system.h,
+ * tpjb_system_residual, the one the static equilibrium solves). With the
  * pad inertia M (mass and moments of inertia about the pivot) the bearing's
  * equations of motion are M q'' + C q' + K q = f (journal rows of M are 0:
  * the rotor adds its mass).
