@@ -151,8 +151,11 @@ static double *slot(tpjb_system_state *st, const tpjb_system_dof *d) {
 
 void tpjb_system_gather(const tpjb_system_map *map,
                         const tpjb_system_state *st, double *x) {
-  for (int v = 0; v < map->n; v++)
-    x[v] = *slot((tpjb_system_state *)st, &map->dof[v]);
+  for (int v = 0; v < map->n; v++) {
+    const tpjb_system_dof *d = &map->dof[v];
+    x[v] = d->pad < 0 ? st->journal[d->kind]
+                      : st->pad[d->pad][d->kind - TPJB_DOF_TILT];
+  }
 }
 void tpjb_system_scatter(const tpjb_system_map *map, const double *x,
                          tpjb_system_state *st) {
