@@ -17,6 +17,7 @@
 
 #include "test.h"
 #include "tpjb/bearing.h"
+#include "tpjb/dyncoef.h"
 #include "tpjb/io.h"
 #include "tpjb/pivot.h"
 #include "tpjb/system.h"
@@ -81,6 +82,29 @@ static void fd_case(const char *name, const char *set, int slopes,
   for (int i = 0; i < c->bearing.n_pads; i++)
     CHECK_CLOSE(ev[i].Q[TPJB_Q_EX], res->pads[i].Q[TPJB_Q_EX], 1e-12,
                 1e-12 * Fref);
+
+  /* the dynamic coefficients are these Jacobians (coefficients.md D3):
+   * K = -dF/dx, C = -dF/dx' entry for entry on the same map (no pad is
+   * unloaded in these cases), M the system's mass matrix */
+  if (!slopes) {
+    tpjb_dyncoef_full *f = malloc(sizeof *f);
+    CHECK_STATUS(tpjb_dyncoef_compute(b, NULL, f, ctx), 0);
+    CHECK(f->n == map.n);
+    double M[NX * NX];
+    tpjb_system_mass(S, &map, NULL, M);
+    int same = f->n == map.n;
+    for (int r = 0; same && r < map.n; r++) {
+      CHECK_STR(f->name[r], map.dof[r].name);
+      for (int q = 0; q < map.n; q++)
+        if (f->K[r * map.n + q] != -J[r + map.n * q] ||
+            f->C[r * map.n + q] != -Jd[r + map.n * q] ||
+            f->M[r * map.n + q] != M[r + map.n * q])
+          same = 0;
+    }
+    CHECK(same);
+    free(f);
+    CHECK_STATUS(tpjb_system_residual(S, &map, NULL, NULL, 0.0, F, J, Jd, ev, ctx), 0);
+  }
 
   tpjb_system_gather(&map, tpjb_system_state_of(S), x0);
   const double omega = c->operating.speed;
