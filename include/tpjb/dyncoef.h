@@ -9,8 +9,9 @@
  *
  *     dF = -K dq - C dq/dt,   K = -dF/dq (+ pivot stiffness),  C = -dF/dqdot
  *
- * from the Reynolds sensitivities of the equilibrium's factorization
- * (tpjb_pad_evaluate with TPJB_PAD_JACOBIAN | TPJB_PAD_DAMPING). With the
+ * from the Reynolds sensitivities of the equilibrium's factorization: the
+ * Jacobians of the bearing system's residual (system.h,
+ * tpjb_system_residual, the one the static equilibrium solves). With the
  * pad inertia M (mass and moments of inertia about the pivot) the bearing's
  * equations of motion are M q'' + C q' + K q = f (journal rows of M are 0:
  * the rotor adds its mass).
@@ -41,14 +42,8 @@ extern "C" {
 
 #define TPJB_DYNCOEF_MAX_DOFS (2 + 3 * TPJB_MAX_PADS)
 
-/* Kind of a degree of freedom. */
-typedef enum {
-  TPJB_DOF_X = 0, /* journal centre, m */
-  TPJB_DOF_Y,     /* journal centre, m */
-  TPJB_DOF_TILT,  /* pad tilt about the pivot, rad (film.h TPJB_Q_TILT) */
-  TPJB_DOF_PIVOT, /* radial pivot deflection, outward, m */
-  TPJB_DOF_PITCH  /* pad pitch, rad */
-} tpjb_dof_kind;
+/* Kind of a degree of freedom: tpjb_dof_kind of system.h (TPJB_DOF_X,
+ * TPJB_DOF_Y, TPJB_DOF_TILT, TPJB_DOF_PIVOT, TPJB_DOF_PITCH). */
 
 typedef struct {
   int pad_inertia;      /* 1 (default): pad mass and moments of inertia in

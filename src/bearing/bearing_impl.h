@@ -17,6 +17,11 @@ int tpjb__bearing_hold_pad(tpjb_bearing *b, int i, int hold);
 int tpjb__bearing_solve_mech(tpjb_bearing *b, tpjb_ctx *ctx,
                              tpjb_bearing_result *res);
 
+/* solver_params.c: check of solver.newton (TPJB_ERR_INPUT naming the key);
+ * stall_iters is at most TPJB__NEWTON_MAX_STALL (the residual history) */
+#define TPJB__NEWTON_MAX_STALL 63
+int tpjb__newton_params_check(const tpjb_newton_params *p, tpjb_ctx *ctx);
+
 /* The bearing's own pad i (mutable: for the bearing module's files). */
 tpjb_pad *tpjb__bearing_pad(tpjb_bearing *b, int i);
 /* The destructor of the thermal client's state in the slot, called by

@@ -1,5 +1,5 @@
-/* tpjb input: the model:, mesh:, solver:, limits:, output: and sweep:
- * sections (docs/user/input.md, docs/user/output.md, docs/user/sweep.md). */
+/* tpjb input: the model:, mesh:, limits:, output: and sweep: sections
+ * (solver: schema_solver.c) (docs/user/input.md, docs/user/output.md, docs/user/sweep.md). */
 #define _POSIX_C_SOURCE 200809L
 #include <ctype.h>
 #include <errno.h>
@@ -11,7 +11,7 @@
 
 #include "schema.h"
 
-/* ---- model, mesh, solver ----------------------------------------------------
+/* ---- model, mesh ----------------------------------------------------
  */
 
 static const char *const level_names[] = {"hd", "thd", "tehd"};
@@ -59,21 +59,6 @@ static const key mesh_keys[] = {
     {"z_symmetry", tpjb__read_bool, offsetof(case_in, c.mesh.z_symmetry), 0,
      TPJB_QTY_NONE, 0, 0, NULL}};
 const section tpjb__mesh_section = SECTION(mesh_keys, 0, NULL);
-
-static const key solver_keys[] = {
-    NUM("tol", case_in, c.solver.tol, TPJB_QTY_NONE, 0, 1, LO_OPEN | HI_OPEN),
-    NUM("step_tol", case_in, c.solver.step_tol, TPJB_QTY_NONE, 0, 1,
-        LO_OPEN | HI_OPEN),
-    INT("max_iter", case_in, c.solver.max_iter, 1, 10000, 0),
-    INT("max_backtrack", case_in, c.solver.max_backtrack, 0, 100, 0),
-    {"sequencing", tpjb__read_bool, offsetof(case_in, c.solver.sequencing), 0,
-     TPJB_QTY_NONE, 0, 0, NULL},
-    NUM("thd_tol", case_in, c.solver.thd_tol, TPJB_QTY_NONE, 0, 1,
-        LO_OPEN | HI_OPEN),
-    INT("thd_max_iter", case_in, c.solver.thd_max_iter, 1, 10000, 0),
-    NUM("thd_relax", case_in, c.solver.thd_relax, TPJB_QTY_NONE, 0, 1,
-        LO_OPEN)};
-const section tpjb__solver_section = SECTION(solver_keys, 0, NULL);
 
 /* ---- limits: the design limits of the warnings (warnings.h,
  * docs/user/input.md "Design limits") ---------------------------------------

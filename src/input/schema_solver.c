@@ -1,0 +1,63 @@
+/* tpjb input: the solver: section, the tolerances and limits of the
+ * solvers (tpjb_solver_params, bearing.h; docs/user/input.md "Solver"):
+ * the equilibrium's flat keys, solver.newton (the mechanical Newton
+ * iteration, docs/theory/equilibrium.md E2) and solver.thermal (the
+ * THD/TEHD outer iteration, docs/theory/thd.md §4). Each solver's keys are
+ * one table; cross-field rules are the parameter struct's own check. */
+#include <stddef.h>
+
+#include "schema.h"
+
+#define NWT(name, field, lo, hi, fl)                                           \
+  NUM(name, tpjb_newton_params, field, TPJB_QTY_NONE, lo, hi, fl)
+static const key newton_keys[] = {
+    NWT("svd_cut", svd_cut, 0, 1, LO_OPEN | HI_OPEN),
+    NWT("step_limit", step_limit, 0, 100, LO_OPEN),
+    INT("stall_iterations", tpjb_newton_params, stall_iters, 1, 63, 0),
+    NWT("stall_factor", stall_factor, 1, 1e12, 0),
+    NWT("predict_step", predict_step, 0, 1000, 0),
+    NWT("freeze_residual", freeze_residual, 0, 1, HI_OPEN),
+    NWT("unloaded_tol", unloaded_tol, 0, 1, HI_OPEN),
+    NWT("armijo", armijo, 0, 1, HI_OPEN)};
+#undef NWT
+static const section newton_section = SECTION(newton_keys, 0, NULL);
+
+#define THM(name, field, lo, hi, fl)                                           \
+  NUM(name, tpjb_thermal_params, field, TPJB_QTY_NONE, lo, hi, fl)
+#define THI(name, field, lo, hi)                                               \
+  INT(name, tpjb_thermal_params, field, lo, hi, 0)
+static const key thermal_keys[] = {
+    THI("hold_after", hold_after, 1, 100000),
+    THM("hold_load", hold_load, 0, 1, HI_OPEN),
+    THI("pin_flips", pin_flips, 1, 255),
+    THM("relax_min", relax_min, 0, 1, LO_OPEN),
+    THM("relax_max", relax_max, 0, 10, LO_OPEN),
+    THM("stage_tol", stage_tol, 0, 1, LO_OPEN | HI_OPEN),
+    THI("stage_max_iter", stage_max_iter, 1, 100000),
+    THM("step_closing", step_closing, 0, 1, LO_OPEN),
+    THM("contact_fraction", contact_fraction, 0, 1, HI_OPEN),
+    THM("iface_tol", iface_tol, 0, 1, LO_OPEN | HI_OPEN),
+    THI("iface_max_iter", iface_max_iter, 1, 100000),
+    THI("iface_restart", iface_restart, 1, 1000)};
+#undef THM
+#undef THI
+static const section thermal_section = SECTION(thermal_keys, 0, NULL);
+
+static const key solver_keys[] = {
+    NUM("tol", case_in, c.solver.tol, TPJB_QTY_NONE, 0, 1, LO_OPEN | HI_OPEN),
+    NUM("step_tol", case_in, c.solver.step_tol, TPJB_QTY_NONE, 0, 1,
+        LO_OPEN | HI_OPEN),
+    INT("max_iter", case_in, c.solver.max_iter, 1, 10000, 0),
+    INT("max_backtrack", case_in, c.solver.max_backtrack, 0, 100, 0),
+    {"sequencing", tpjb__read_bool, offsetof(case_in, c.solver.sequencing), 0,
+     TPJB_QTY_NONE, 0, 0, NULL},
+    NUM("thd_tol", case_in, c.solver.thd_tol, TPJB_QTY_NONE, 0, 1,
+        LO_OPEN | HI_OPEN),
+    INT("thd_max_iter", case_in, c.solver.thd_max_iter, 1, 10000, 0),
+    NUM("thd_relax", case_in, c.solver.thd_relax, TPJB_QTY_NONE, 0, 1,
+        LO_OPEN),
+    {"newton", tpjb__read_map, offsetof(case_in, c.solver.newton), 0,
+     TPJB_QTY_NONE, 0, 0, &newton_section},
+    {"thermal", tpjb__read_map, offsetof(case_in, c.solver.thermal), 0,
+     TPJB_QTY_NONE, 0, 0, &thermal_section}};
+const section tpjb__solver_section = SECTION(solver_keys, 0, NULL);
