@@ -1646,11 +1646,13 @@ static int load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
  * no allocation. */
 #define POLAR_NPHI 72
 #define POLAR_TOP 20
-#define POLAR_LOW 6
+#define POLAR_LOW 8
 #define POLAR_LEVELS (POLAR_LOW + POLAR_TOP)
 #define POLAR_MAXROOTS 16
-#define POLAR_DMAX 20.0
+#define POLAR_DMAX 64.0
 #define POLAR_BISECT 14
+#define POLAR_RF_ITERS 100
+#define POLAR_MAXLEVELS (POLAR_LEVELS + 16)
 
 static double polar_level(int k) {
   return k < POLAR_LOW ? ldexp(1.0, k - POLAR_LOW) /* 1/64 ... 1/2 */
@@ -1703,12 +1705,15 @@ static int polar_roots(tpjb_bearing *B, const tpjb_pad_conditions *cond,
     if (st == TPJB_ERR_NOMEM) return st;
     const int ok1 = st >= 0;
     if (ok0 && ok1 && (c0 <= 0.0) != (c1 <= 0.0) && (w0 > 0.0 || w1 > 0.0)) {
-      /* regula falsi (Illinois) on [p0, p1] */
+      /* regula falsi (Illinois) on [p0, p1], safeguarded: a step that
+       * does not halve the bracket is followed by a bisection, so a root
+       * where the direction turns steeply (the film all but closed at a
+       * cell) is still resolved to 1e-13 rad within POLAR_RF_ITERS */
       double la = p0, lb = p1, ca = c0, cb = c1, pm = p0, cm, wm = 0.0,
-             gm = 0.0;
-      int side = 0, good = 1;
-      for (int it = 0; it < 40; it++) {
-        pm = (la * cb - lb * ca) / (cb - ca);
+             gm = 0.0, width = fabs(p1 - p0);
+      int side = 0, good = 1, bisect = 0;
+      for (int it = 0; it < POLAR_RF_ITERS; it++) {
+        pm = bisect ? 0.5 * (la + lb) : (la * cb - lb * ca) / (cb - ca);
         if (!(pm > fmin(la, lb) && pm < fmax(la, lb))) pm = 0.5 * (la + lb);
         st = polar_eval(B, cond, s, pm, &cm, &wm, &gm, evals);
         if (st == TPJB_ERR_NOMEM) return st;
@@ -1723,6 +1728,9 @@ static int polar_roots(tpjb_bearing *B, const tpjb_pad_conditions *cond,
           if (side == 1) ca *= 0.5;
           side = 1;
         }
+        bisect = fabs(lb - la) > 0.5 * width;
+        if (bisect) side = 0;
+        width = fabs(lb - la);
       }
       /* a root, not a jump of the direction across the load's (the
        * force turning steeply where the film all but closes) */
@@ -1762,6 +1770,120 @@ static int polar_partner(const double (*phi)[POLAR_MAXROOTS], const int *nr,
   return j;
 }
 
+/* Does rung ka or kb = ka + 1 hold an odd number of roots without a
+ * partner on the other (a branch not followed between them)? */
+static int polar_odd(const double (*phi)[POLAR_MAXROOTS], const int *nr,
+                     int ka, double w) {
+  for (int side = 0; side < 2; side++) {
+    const int a = side ? ka + 1 : ka, b = side ? ka : ka + 1;
+    int nl = 0;
+    for (int m = 0; m < nr[a]; m++) nl += polar_partner(phi, nr, a, m, b, w) < 0;
+    if (nl % 2) return 1;
+  }
+  return 0;
+}
+
+/* A branch whose force crosses the load's magnitude between (slo, plo),
+ * below the load, and (shi, phu), above it: bisected in s POLAR_BISECT
+ * times, the attitude re-found within win of the last; the last point in
+ * *s_out, *p_out. Returns 0 or a negative status (NOMEM). */
+static int polar_branch_bisect(tpjb_bearing *B, const tpjb_pad_conditions *cond,
+                               double slo, double plo, double shi, double phu,
+                               double win, double *s_out, double *p_out,
+                               long *evals) {
+  *s_out = shi;
+  *p_out = phu;
+  for (int b = 0; b < POLAR_BISECT; b++) {
+    const double sm = 0.5 * (slo + shi);
+    const double pr = plo + 0.5 * remainder(phu - plo, 2.0 * TPJB_PI);
+    double rp[POLAR_MAXROOTS], rgm[POLAR_MAXROOTS];
+    const int n = polar_roots(B, cond, sm, pr - win, 2.0 * win, 12, rp, rgm,
+                              evals);
+    if (n < 0) return n;
+    int q = -1;
+    for (int l = 0; l < n; l++)
+      if (q < 0 || ang_dist(rp[l], pr) < ang_dist(rp[q], pr)) q = l;
+    if (q < 0) break;
+    if (rgm[q] < 1.0) { slo = sm; plo = rp[q]; }
+    else { shi = sm; phu = rp[q]; }
+    *s_out = sm;
+    *p_out = rp[q];
+  }
+  return 0;
+}
+
+/* A fold pair across the load's magnitude: on rung s_out the roots pa
+ * (below the load) and pb (above it), which have no partners on rung
+ * s_in (their branches meet in a fold between). The fold is followed
+ * inwards by bisection in s, keeping the pair (the roots nearest pa and
+ * pb in the window spanning them) while it stays across the load's
+ * magnitude; when both roots of a rung fall on one side, the crossing lies
+ * on one branch between that rung and the last, bisected as a branch.
+ * Ends with the points to start Newton from: p[0], p[1] on rung *s_at.
+ * Returns 0 or a negative status. */
+static int polar_fold_bisect(tpjb_bearing *B, const tpjb_pad_conditions *cond,
+                             double s_in, double s_out, double pa, double pb,
+                             double win, double *s_at, double p[2],
+                             long *evals) {
+  for (int b = 0; b < POLAR_BISECT; b++) {
+    const double sm = 0.5 * (s_in + s_out);
+    const double mid = pa + 0.5 * remainder(pb - pa, 2.0 * TPJB_PI);
+    const double half = 0.5 * ang_dist(pa, pb) + win;
+    double rp[POLAR_MAXROOTS], rgm[POLAR_MAXROOTS];
+    const int n = polar_roots(B, cond, sm, mid - half, 2.0 * half, 24, rp,
+                              rgm, evals);
+    if (n < 0) return n;
+    int ia = -1, ib = -1;
+    for (int l = 0; l < n; l++)
+      if (ia < 0 || ang_dist(rp[l], pa) < ang_dist(rp[ia], pa)) ia = l;
+    for (int l = 0; l < n; l++)
+      if (l != ia && (ib < 0 || ang_dist(rp[l], pb) < ang_dist(rp[ib], pb)))
+        ib = l;
+    if (ib < 0) { /* the fold lies further out */
+      s_in = sm;
+      continue;
+    }
+    if (rgm[ia] < 1.0 && !(rgm[ib] < 1.0)) { /* still across: inwards */
+      s_out = sm;
+      pa = rp[ia];
+      pb = rp[ib];
+      continue;
+    }
+    /* both below: the crossing is on pb's branch between sm and s_out;
+     * both above: on pa's */
+    const int below = rgm[ia] < 1.0;
+    *s_at = s_out;
+    int st = below ? polar_branch_bisect(B, cond, sm, rp[ib], s_out, pb, win,
+                                         s_at, &p[0], evals)
+                   : polar_branch_bisect(B, cond, s_out, pa, sm, rp[ia], win,
+                                         s_at, &p[0], evals);
+    p[1] = p[0];
+    return st;
+  }
+  *s_at = s_out;
+  p[0] = pa;
+  p[1] = pb;
+  return 0;
+}
+
+/* The coupled iteration (E2) from the journal at (s, phi) of the polar
+ * search. Returns its status (the message cleared on failure). */
+static int polar_newton(tpjb_bearing *B, tpjb_ctx *ctx, double s, double ph,
+                        int *iters, double *rnorm, long *evals) {
+  const double e = s * polar_reach(B, ph);
+  B->journal[0] = e * cos(ph);
+  B->journal[1] = e * sin(ph);
+  build_map(B);
+  int it = 0;
+  double rn = INFINITY;
+  int st = newton(B, ctx, B->c.solver.tol, B->c.solver.max_iter, 1, NULL, &it,
+                  &rn, evals);
+  *iters += it;
+  *rnorm = rn;
+  if (st != 0 && st != TPJB_ERR_NOMEM) tpjb_ctx_clear(ctx);
+  return st;
+}
+
 /* The polar search above; returns 0 (converged, the state set), a
  * TPJB_ERR_NO_SOLUTION with the reason, or TPJB_ERR_NOT_CONVERGED. */
 static int polar_solve(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
@@ -1771,30 +1893,56 @@ static int polar_solve(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
   const double Wn = hypot(W[0], W[1]);
   tpjb_pad_conditions cond;
   conditions(B, &cond);
-  double phi[POLAR_LEVELS][POLAR_MAXROOTS], g[POLAR_LEVELS][POLAR_MAXROOTS];
-  int nr[POLAR_LEVELS];
+  double phi[POLAR_MAXLEVELS][POLAR_MAXROOTS], g[POLAR_MAXLEVELS][POLAR_MAXROOTS];
+  double lv[POLAR_MAXLEVELS]; /* the rungs' closing fractions, ascending */
+  int nr[POLAR_MAXLEVELS];
   double gmax = 0.0, gmin = INFINITY;
-  int n_roots = 0;
+  int n_roots = 0, nlev = POLAR_LEVELS;
+  const double wmatch = TPJB_PI / 4.0; /* the same branch on the next rung */
   B->journal_fixed = 0;
   build_map(B);
   for (int k = 0; k < POLAR_LEVELS; k++) {
-    const int n = polar_roots(B, &cond, polar_level(k), 0.0, 2.0 * TPJB_PI,
+    lv[k] = polar_level(k);
+    const int n = polar_roots(B, &cond, lv[k], 0.0, 2.0 * TPJB_PI,
                               POLAR_NPHI, phi[k], g[k], evals);
     if (n < 0) return n;
     nr[k] = n;
-    n_roots += n;
-    for (int m = 0; m < n; m++) {
+  }
+  /* a root without a partner on the neighbouring rung is normal at a fold
+   * (they come in pairs); an odd count means a branch moved more than
+   * wmatch between the rungs (the force turning fast as the film closes)
+   * or ended there: a rung is inserted halfway (at most
+   * POLAR_MAXLEVELS - POLAR_LEVELS of them) until the branches match */
+  for (int k = 0; k + 1 < nlev && nlev < POLAR_MAXLEVELS;) {
+    if (!polar_odd((const double (*)[POLAR_MAXROOTS])phi, nr, k, wmatch) ||
+        !(lv[k + 1] - lv[k] > 1e-9 * lv[k + 1])) {
+      k++;
+      continue;
+    }
+    memmove(lv + k + 2, lv + k + 1, sizeof lv[0] * (size_t)(nlev - k - 1));
+    memmove(phi + k + 2, phi + k + 1, sizeof phi[0] * (size_t)(nlev - k - 1));
+    memmove(g + k + 2, g + k + 1, sizeof g[0] * (size_t)(nlev - k - 1));
+    memmove(nr + k + 2, nr + k + 1, sizeof nr[0] * (size_t)(nlev - k - 1));
+    nlev++;
+    lv[k + 1] = 0.5 * (lv[k] + lv[k + 2]);
+    const int n = polar_roots(B, &cond, lv[k + 1], 0.0, 2.0 * TPJB_PI,
+                              POLAR_NPHI, phi[k + 1], g[k + 1], evals);
+    if (n < 0) return n;
+    nr[k + 1] = n;
+  }
+  for (int k = 0; k < nlev; k++) {
+    n_roots += nr[k];
+    for (int m = 0; m < nr[k]; m++) {
       gmax = fmax(gmax, g[k][m]);
       gmin = fmin(gmin, g[k][m]);
     }
   }
   /* brackets along the branches, lowest s first, then Newton */
   const double win = 3.0 * 2.0 * TPJB_PI / POLAR_NPHI;
-  const double wmatch = TPJB_PI / 4.0; /* the same branch on the next rung */
   int crossing = 0; /* a branch may pass through |F| = |W| */
   int n_tried = 0, n_lone = 0, n_fold = 0, n_low = 0;
   double glo = 0.0, ghi = INFINITY; /* the largest below, least above 1 */
-  for (int k = 0; k < POLAR_LEVELS; k++)
+  for (int k = 0; k < nlev; k++)
     for (int m = 0; m < nr[k]; m++) {
       if (g[k][m] < 1.0) glo = fmax(glo, g[k][m]);
       else ghi = fmin(ghi, g[k][m]);
@@ -1806,7 +1954,7 @@ static int polar_solve(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
       crossing = 1;
       n_low++;
     }
-  for (int k = 0; k + 1 < POLAR_LEVELS; k++) {
+  for (int k = 0; k + 1 < nlev; k++) {
     /* roots without a partner on the other rung were born (or end) in a
      * fold between the rungs, in pairs of neighbours: a pair across 1
      * passes through the load's magnitude on its fold */
@@ -1824,68 +1972,63 @@ static int polar_solve(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
       for (int l = 0; l < nl; l++)
         for (int q = l + 1; q < nl; q++)
           if ((g[ka][lone[l]] < 1.0) != (g[ka][lone[q]] < 1.0)) {
-            /* a fold across the load's magnitude: Newton from each root */
+            /* a fold across the load's magnitude, followed to where it
+             * passes through it; Newton from there */
             crossing = 1;
             n_fold++;
-            for (int r = 0; r < 2; r++) {
-              const double pf = phi[ka][r ? lone[q] : lone[l]];
-              const double e = polar_level(ka) * polar_reach(B, pf);
-              B->journal[0] = e * cos(pf);
-              B->journal[1] = e * sin(pf);
-              build_map(B);
-              int it = 0;
-              double rn = INFINITY;
-              int st = newton(B, ctx, c->solver.tol, c->solver.max_iter, 1,
-                              NULL, &it, &rn, evals);
-              *iters += it;
-              *rnorm = rn;
-              if (st == 0) return 0;
-              if (st == TPJB_ERR_NOMEM) return st;
-              tpjb_ctx_clear(ctx);
+            const int lo = g[ka][lone[l]] < 1.0 ? lone[l] : lone[q];
+            const int hi = lo == lone[l] ? lone[q] : lone[l];
+            double s_at, pf[2];
+            int st = polar_fold_bisect(B, &cond, lv[kb], lv[ka], phi[ka][lo],
+                                       phi[ka][hi], win, &s_at, pf, evals);
+            if (st < 0) return st;
+            for (int r = 0; r < (pf[1] == pf[0] ? 1 : 2); r++) {
+              st = polar_newton(B, ctx, s_at, pf[r], iters, rnorm, evals);
+              if (st == 0 || st == TPJB_ERR_NOMEM) return st;
             }
           }
     }
     for (int m = 0; m < nr[k + 1]; m++) {
-      if (!(g[k + 1][m] >= 1.0)) continue;
-      /* the same branch on rung k */
+      /* the same branch on rung k, its force across the load's magnitude
+       * between the rungs (rising towards the closed film, or falling
+       * where the film does not close and the journal moves away) */
       const int j = polar_partner((const double (*)[POLAR_MAXROOTS])phi, nr,
                                   k + 1, m, k, wmatch);
-      if (j < 0 || !(g[k][j] < 1.0)) continue;
+      if (j < 0 || (g[k][j] < 1.0) == (g[k + 1][m] < 1.0)) continue;
       crossing = 1;
       n_tried++;
-      double slo = polar_level(k), shi = polar_level(k + 1);
-      double plo = phi[k][j], phi_ = phi[k + 1][m];
-      double phi_best = phi_, s_best = shi;
-      for (int b = 0; b < POLAR_BISECT; b++) {
-        const double sm = 0.5 * (slo + shi), pr = 0.5 * (plo + phi_);
-        double rp[POLAR_MAXROOTS], rgm[POLAR_MAXROOTS];
-        const int n = polar_roots(B, &cond, sm, pr - win, 2.0 * win, 12, rp,
-                                  rgm, evals);
-        if (n < 0) return n;
-        int q = -1;
-        for (int l = 0; l < n; l++)
-          if (q < 0 || ang_dist(rp[l], pr) < ang_dist(rp[q], pr)) q = l;
-        if (q < 0) break;
-        if (rgm[q] < 1.0) { slo = sm; plo = rp[q]; }
-        else { shi = sm; phi_ = rp[q]; }
-        s_best = sm;
-        phi_best = rp[q];
-      }
-      const double e = s_best * polar_reach(B, phi_best);
-      B->journal[0] = e * cos(phi_best);
-      B->journal[1] = e * sin(phi_best);
-      build_map(B);
-      int it = 0;
-      double rn = INFINITY;
-      int st = newton(B, ctx, c->solver.tol, c->solver.max_iter, 1, NULL, &it,
-                      &rn, evals);
-      *iters += it;
-      *rnorm = rn;
-      if (st == 0) return 0;
-      if (st == TPJB_ERR_NOMEM) return st;
-      tpjb_ctx_clear(ctx);
+      const int up = g[k][j] < 1.0; /* below the load on the inner rung */
+      double s_at, p_at;
+      int st = polar_branch_bisect(B, &cond, lv[up ? k : k + 1],
+                                   up ? phi[k][j] : phi[k + 1][m],
+                                   lv[up ? k + 1 : k],
+                                   up ? phi[k + 1][m] : phi[k][j], win, &s_at,
+                                   &p_at, evals);
+      if (st < 0) return st;
+      st = polar_newton(B, ctx, s_at, p_at, iters, rnorm, evals);
+      if (st == 0 || st == TPJB_ERR_NOMEM) return st;
     }
   }
+  /* a branch above the load on the outermost rung in a direction where
+   * the film does not close within POLAR_DMAX clearances may cross it
+   * further out: no equilibrium within that reach */
+  int n_far = 0;
+  double gfar = INFINITY;
+  for (int m = 0; m < nr[nlev - 1]; m++)
+    if (g[nlev - 1][m] >= 1.0 &&
+        polar_reach(B, phi[nlev - 1][m]) >= POLAR_DMAX * c->bearing.pads[0].Cp) {
+      n_far++;
+      gfar = fmin(gfar, g[nlev - 1][m]);
+    }
+  if (!crossing && n_far)
+    return TPJB_ERROR(
+        ctx, TPJB_ERR_NO_SOLUTION,
+        "no equilibrium within %g clearances of the bearing centre: where "
+        "the film force opposes the load it still carries more than the "
+        "%.4g N load (at least %.4g N) with the journal that far from the "
+        "arc, where the film does not close (the film does not hold the "
+        "journal within the thin film's range; %d x %d cells per pad)",
+        POLAR_DMAX, Wn, gfar * Wn, c->mesh.nx, c->mesh.nz);
   if (!crossing) {
     char below[96] = "none", above[96] = "none";
     if (glo > 0.0)
@@ -1895,7 +2038,7 @@ static int polar_solve(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
     return TPJB_ERROR(
         ctx, TPJB_ERR_NO_SOLUTION,
         "no equilibrium on this mesh: %s; the journal positions where the "
-        "film force opposes the load (%d found: %d eccentricities from 1/64 "
+        "film force opposes the load (%d found: %d eccentricities from 1/%d "
         "to 1 - 2^-%d of the journal's travel to the closed film, at most "
         "%g clearances, each scanned at %d attitudes) lie on branches whose "
         "force stays below the %.4g N load (%s) or above it (%s), none "
@@ -1904,7 +2047,7 @@ static int polar_solve(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
         : !isfinite(ghi) ? "load beyond the film's capacity"
                          : "the film force has the load's direction only "
                            "where it is not the load's magnitude",
-        n_roots, POLAR_LEVELS, POLAR_TOP + 1, POLAR_DMAX, POLAR_NPHI, Wn,
+        n_roots, nlev, 1 << POLAR_LOW, POLAR_TOP + 1, POLAR_DMAX, POLAR_NPHI, Wn,
         below, above, c->mesh.nx, c->mesh.nz);
   }
   return TPJB_ERROR(ctx, TPJB_ERR_NOT_CONVERGED,
@@ -1915,8 +2058,8 @@ static int polar_solve(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
                     "converge%s%s", n_roots, gmin, gmax, n_tried, n_fold,
                     n_lone ? "; a branch ends between rungs (no "
                              "conclusion)" : "",
-                    n_low ? "; a branch carries more than the load at 1/64 "
-                            "of the travel (no conclusion)" : "");
+                    n_low ? "; a branch carries more than the load on the "
+                            "innermost rung (no conclusion)" : "");
 }
 
 /* Stability of each tilting pad of a converged state (E2, E4), in
