@@ -1583,7 +1583,11 @@ static int load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
   double s_ok = 0.0, s = CONT_START, g = 2.0;
   double sj[2] = {0.0, 0.0}, sq[TPJB_MAX_PADS][3] = {{0.0}};
   int sf[TPJB_MAX_PADS] = {0};
-  int st = TPJB_ERR_NOT_CONVERGED, n = 0;
+  int st = TPJB_ERR_NOT_CONVERGED, n = 0, n_ok = 0;
+  /* the equilibrium before the last (secant predictor) */
+  double s_pv = -1.0, pj[2] = {0.0, 0.0}, pq[TPJB_MAX_PADS][3] = {{0.0}};
+  double s_last = -1.0; /* the load factor of sj, sq, sf */
+  int pf[TPJB_MAX_PADS] = {0}, predicted = 0;
   op->load[0] = s * W0[0];
   op->load[1] = s * W0[1];
   initial_state(B);
@@ -1602,6 +1606,14 @@ static int load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
     if (st == 0) {
       s_ok = s;
       if (s_ok >= 1.0) break;
+      /* two steps in a row taken: the factor grows back towards 2 (a
+       * single hard step must not slow the rest of the path) */
+      if (++n_ok >= 2) g = fmin(2.0, g * g);
+      s_pv = s_last;
+      memcpy(pj, sj, sizeof pj);
+      memcpy(pq, sq, sizeof pq);
+      memcpy(pf, sf, sizeof pf);
+      s_last = s;
       memcpy(sj, B->journal, sizeof sj);
       memcpy(sq, B->pad_q, sizeof sq);
       memcpy(sf, B->frozen, sizeof sf);
@@ -1613,13 +1625,32 @@ static int load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
         for (int i = 0; i < B->n_pads; i++) tpjb_pad_reset(B->pads[i]);
         continue;
       }
-      g = sqrt(g);
-      if (g < CONT_MIN_FACTOR) break;
       memcpy(B->journal, sj, sizeof sj);
       memcpy(B->pad_q, sq, sizeof sq);
       memcpy(B->frozen, sf, sizeof sf);
+      n_ok = 0;
+      if (predicted) { /* the same step again from the last equilibrium */
+        predicted = 0;
+        continue;
+      }
+      g = sqrt(g);
+      if (g < CONT_MIN_FACTOR) break;
     }
     s = fmin(1.0, s_ok * g);
+    /* secant predictor along the path of equilibria: the state
+     * extrapolated linearly in the load factor from the last two (the
+     * journal and pivots of heavily loaded flexible pivots travel tens of
+     * clearances, nearly in proportion to the load) */
+    predicted = s_pv >= 0.0 && s_last > s_pv &&
+                memcmp(pf, sf, sizeof pf) == 0;
+    if (predicted) {
+      const double t = (s - s_last) / (s_last - s_pv);
+      for (int k = 0; k < 2; k++) B->journal[k] = sj[k] + t * (sj[k] - pj[k]);
+      for (int i = 0; i < B->n_pads; i++)
+        if (!sf[i])
+          for (int k = 0; k < 3; k++)
+            B->pad_q[i][k] = sq[i][k] + t * (sq[i][k] - pq[i][k]);
+    }
   }
   op->load[0] = W0[0];
   op->load[1] = W0[1];
