@@ -2,13 +2,11 @@
  * converges (residual <= tolerance; the residual recomputed from fresh
  * pads within 2 tolerances: the cold cavitated sets differ by round-off)
  * or ends in TPJB_ERR_NO_SOLUTION with a reason; never another error.
- * "Not converged" is the open part: with TPJB_RANDOM_STRICT=1 it fails
- * every such case (the goal; bench/bench_random_cases runs strict); by
- * default the test fails when more cases than the MAX_NOT_CONVERGED
- * measured for this seed end so (a ratchet: partial arcs loaded near an
- * edge, two-groove and multi-lobe bearings at e/C ~ 1 next to a groove
- * remain, docs/theory/equilibrium.md E6). Bench cases once not converged
- * are asserted one by one after the loop.
+ * "Not converged" fails with TPJB_RANDOM_STRICT=1 (bench/bench_random_cases
+ * runs strict); by default the test fails when more cases than the
+ * MAX_NOT_CONVERGED measured for this seed end so (0: a ratchet,
+ * docs/theory/equilibrium.md E6). Bench cases once not converged are
+ * asserted one by one after the loop.
  * TPJB_RANDOM_CASES=N changes the count (default 300),
  * TPJB_RANDOM_VERBOSE=1 prints every case. Six THD cases follow. */
 #include <stdlib.h>
@@ -18,7 +16,7 @@
 
 /* not-converged cases of seed 16, 300 HD + 6 THD cases (measured: none
  * since the polar search of E6 ends case 81, a partial arc loaded 11 deg
- * from its trailing edge, with exit 4) */
+ * from its trailing edge, with exit 4; bench_random_cases 3000: none) */
 #define MAX_NOT_CONVERGED 0
 
 int main(void) {
@@ -104,15 +102,35 @@ int main(void) {
       {2769, "no equilibrium on this mesh"},
       {1179, "load beyond the film's capacity"},
       {1368, "load beyond the film's capacity"},
-      {2942, "load beyond the film's capacity"}};
+      {2942, "load beyond the film's capacity"},
+      /* two-groove and multi-lobe bearings at e/C ~ 1 next to a groove,
+       * inconclusive (exit 3) until the polar search resolved the root
+       * where the force turns steeply as the film closes at a cell
+       * (safeguarded regula falsi, E6): a branch ending at the closed film
+       * below the load beside a fold pair above it (756, 918, 2460, 779),
+       * or every branch below the load (795, 2124, 2377, 2874) */
+      {756, "only where it is not the load's magnitude"},
+      {918, "only where it is not the load's magnitude"},
+      {2460, "only where it is not the load's magnitude"},
+      {779, "only where it is not the load's magnitude"},
+      {795, "load beyond the film's capacity"},
+      {2124, "load beyond the film's capacity"},
+      {2377, "load beyond the film's capacity"},
+      {2874, "load beyond the film's capacity"}};
   /* bench cases once not converged that converge, the residual recomputed
    * from fresh pads within 2 tolerances: 274 (two-groove, e/C = 0.996,
    * h_min 0.8 um at a groove) stalled at 2.65e-9 on PCG solves that met
    * the norm-wise test only (reynolds.md R14); 1638 (3 pads on linear
    * pivots, 7.9e4 N) is reached by the continuation in the load (E4);
    * partial arcs 694 and 1327 by Newton from the roots of a fold pair of
-   * the polar search across the load's magnitude (E6) */
-  static const int was3_conv[] = {274, 1638, 694, 1327};
+   * the polar search across the load's magnitude (E6);
+   * the polar search (E6); partial arcs 1038 and 2050 from a crossing
+   * where the force falls through the load's magnitude as the journal
+   * moves away from the arc (16 and 19 C_p from the centre), 2549 from a
+   * fold pair followed to the load's magnitude at 25.8 C_p (beyond the
+   * former reach of 20 clearances); 2632 (3 pads on linear pivots, free
+   * pitch, 6.6e5 N, e/C_b = 174) by the continuation's secant predictor */
+  static const int was3_conv[] = {274, 1638, 694, 1327, 1038, 2050, 2549, 2632};
   for (size_t m = 0; m < sizeof was3_conv / sizeof was3_conv[0]; m++) {
     tpjb_case c;
     char kind[96];
