@@ -1667,14 +1667,15 @@ static int load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
  * the only unknown, written e = s D(phi) (cos phi, sin phi), D(phi) the
  * journal's travel from the bearing centre to the closed film along phi
  * (at most POLAR_DMAX clearances where the film does not close), s in
- * [0, 1). On a ladder of POLAR_LEVELS closing fractions s (1/64 ... 1/2,
- * then 1 - 2^-k up to 1 - 2^-POLAR_TOP) the attitudes phi where the film
- * force has the load's direction (F x W = 0, F.W < 0) are bracketed by a
- * scan of POLAR_NPHI attitudes and found by regula falsi; along a branch
- * (nearest attitude on the next rung) |F| - |W| changing sign brackets
- * the equilibrium, bisected in s, and the coupled iteration finishes from
- * there. Pads are evaluated by the line search's evaluation (pads_solve),
- * no allocation. */
+ * [0, 1). On a ladder of POLAR_LEVELS closing fractions s (1/256 ...
+ * 1/2, then 1 - 2^-k up to 1 - 2^-POLAR_TOP; rungs inserted halfway where
+ * a branch is not followed) the attitudes phi where the film force has
+ * the load's direction (F x W = 0, F.W < 0) are bracketed by a scan of
+ * POLAR_NPHI attitudes and found by safeguarded regula falsi; along a
+ * branch (nearest attitude on the next rung) |F| - |W| changing sign, or
+ * a fold pair across it, brackets the equilibrium, bisected in s, and the
+ * coupled iteration finishes from there. Pads are evaluated by the line
+ * search's evaluation (pads_solve), no allocation. */
 #define POLAR_NPHI 72
 #define POLAR_TOP 20
 #define POLAR_LOW 8
@@ -1686,7 +1687,7 @@ static int load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
 #define POLAR_MAXLEVELS (POLAR_LEVELS + 16)
 
 static double polar_level(int k) {
-  return k < POLAR_LOW ? ldexp(1.0, k - POLAR_LOW) /* 1/64 ... 1/2 */
+  return k < POLAR_LOW ? ldexp(1.0, k - POLAR_LOW) /* 1/256 ... 1/2 */
                        : 1.0 - ldexp(1.0, -(k - POLAR_LOW + 2));
 }
 
