@@ -1685,6 +1685,7 @@ static int load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
 #define POLAR_BISECT 14
 #define POLAR_RF_ITERS 100
 #define POLAR_MAXLEVELS (POLAR_LEVELS + 16)
+#define POLAR_FOLD_EXTEND 8
 
 static double polar_level(int k) {
   return k < POLAR_LOW ? ldexp(1.0, k - POLAR_LOW) /* 1/256 ... 1/2 */
@@ -1851,46 +1852,62 @@ static int polar_branch_bisect(tpjb_bearing *B, const tpjb_pad_conditions *cond,
  * pb in the window spanning them) while it stays across the load's
  * magnitude; when both roots of a rung fall on one side, the crossing lies
  * on one branch between that rung and the last, bisected as a branch.
- * Ends with the points to start Newton from: p[0], p[1] on rung *s_at.
- * Returns 0 or a negative status. */
+ * Where rung s_in only missed the pair (two roots within one step of its
+ * attitude scan), the search goes on past it. Ends with the points to
+ * start Newton from: p[0], p[1] on rung *s_at. Returns 0 or a negative
+ * status. */
 static int polar_fold_bisect(tpjb_bearing *B, const tpjb_pad_conditions *cond,
                              double s_in, double s_out, double pa, double pb,
                              double win, double *s_at, double p[2],
                              long *evals) {
-  for (int b = 0; b < POLAR_BISECT; b++) {
-    const double sm = 0.5 * (s_in + s_out);
-    const double mid = pa + 0.5 * remainder(pb - pa, 2.0 * TPJB_PI);
-    const double half = 0.5 * ang_dist(pa, pb) + win;
-    double rp[POLAR_MAXROOTS], rgm[POLAR_MAXROOTS];
-    const int n = polar_roots(B, cond, sm, mid - half, 2.0 * half, 24, rp,
-                              rgm, evals);
-    if (n < 0) return n;
-    int ia = -1, ib = -1;
-    for (int l = 0; l < n; l++)
-      if (ia < 0 || ang_dist(rp[l], pa) < ang_dist(rp[ia], pa)) ia = l;
-    for (int l = 0; l < n; l++)
-      if (l != ia && (ib < 0 || ang_dist(rp[l], pb) < ang_dist(rp[ib], pb)))
-        ib = l;
-    if (ib < 0) { /* the fold lies further out */
-      s_in = sm;
-      continue;
+  /* the pair found at every bisection point: rung s_in missed it (two
+   * roots within one attitude step of its scan), the fold lies beyond
+   * it; the bracket is moved on past s_in, twice as far each time (at
+   * most POLAR_FOLD_EXTEND times) */
+  for (int ext = 0; ext <= POLAR_FOLD_EXTEND; ext++) {
+    int missed = 0;
+    const double d = s_out - s_in;
+    for (int b = 0; b < POLAR_BISECT; b++) {
+      const double sm = 0.5 * (s_in + s_out);
+      const double mid = pa + 0.5 * remainder(pb - pa, 2.0 * TPJB_PI);
+      const double half = 0.5 * ang_dist(pa, pb) + win;
+      double rp[POLAR_MAXROOTS], rgm[POLAR_MAXROOTS];
+      const int n = polar_roots(B, cond, sm, mid - half, 2.0 * half, 24, rp,
+                                rgm, evals);
+      if (n < 0) return n;
+      int ia = -1, ib = -1;
+      for (int l = 0; l < n; l++)
+        if (ia < 0 || ang_dist(rp[l], pa) < ang_dist(rp[ia], pa)) ia = l;
+      for (int l = 0; l < n; l++)
+        if (l != ia && (ib < 0 || ang_dist(rp[l], pb) < ang_dist(rp[ib], pb)))
+          ib = l;
+      if (ib < 0) { /* the fold lies further out */
+        s_in = sm;
+        missed = 1;
+        continue;
+      }
+      if (rgm[ia] < 1.0 && !(rgm[ib] < 1.0)) { /* still across: inwards */
+        s_out = sm;
+        pa = rp[ia];
+        pb = rp[ib];
+        continue;
+      }
+      /* both below: the crossing is on pb's branch between sm and s_out;
+       * both above: on pa's */
+      const int below = rgm[ia] < 1.0;
+      *s_at = s_out;
+      int st = below ? polar_branch_bisect(B, cond, sm, rp[ib], s_out, pb,
+                                           win, s_at, &p[0], evals)
+                     : polar_branch_bisect(B, cond, s_out, pa, sm, rp[ia],
+                                           win, s_at, &p[0], evals);
+      p[1] = p[0];
+      return st;
     }
-    if (rgm[ia] < 1.0 && !(rgm[ib] < 1.0)) { /* still across: inwards */
-      s_out = sm;
-      pa = rp[ia];
-      pb = rp[ib];
-      continue;
-    }
-    /* both below: the crossing is on pb's branch between sm and s_out;
-     * both above: on pa's */
-    const int below = rgm[ia] < 1.0;
-    *s_at = s_out;
-    int st = below ? polar_branch_bisect(B, cond, sm, rp[ib], s_out, pb, win,
-                                         s_at, &p[0], evals)
-                   : polar_branch_bisect(B, cond, s_out, pa, sm, rp[ia], win,
-                                         s_at, &p[0], evals);
-    p[1] = p[0];
-    return st;
+    const double s_next = fmin(polar_level(POLAR_LEVELS - 1),
+                               fmax(0.0, s_in - 2.0 * d));
+    if (missed || s_next == s_in) break;
+    s_out = s_in;
+    s_in = s_next;
   }
   *s_at = s_out;
   p[0] = pa;

@@ -161,6 +161,40 @@ int main(void) {
     CHECK(ok);
     tpjb_bearing_destroy(&b);
   }
+  /* bench case 2050 (partial arc, S = 7.7) under lighter loads, where its
+   * equilibrium moves away from the arc (E6's polar search): at 0.3 of
+   * the load (S = 26) on a fold pair that the rung at 3/4 of the reach
+   * missed (its two roots 0.8 deg apart, within one attitude step),
+   * followed on past that rung to the load's magnitude (e/C = 35; exit 3
+   * before); at 0.05 (S = 150) the film force still exceeds the load 64
+   * clearances from the centre, where the film does not close: exit 4 */
+  static const struct { int k; double f; const char *why; } scaled[] = {
+      {2050, 0.3, NULL},
+      {2050, 0.05, "no equilibrium within 64 clearances"}};
+  for (size_t m = 0; m < sizeof scaled / sizeof scaled[0]; m++) {
+    tpjb_case c;
+    char kind[96];
+    tpjb_bearing *b = NULL;
+    int st = rc_make_case(seed, scaled[m].k, &c, kind, sizeof kind, ctx);
+    c.operating.load[0] *= scaled[m].f;
+    c.operating.load[1] *= scaled[m].f;
+    if (st == 0) st = tpjb_bearing_create(&c, ctx, &b);
+    if (st == 0) st = tpjb_bearing_solve_static(b, ctx, r);
+    int ok;
+    if (scaled[m].why) {
+      ok = st == TPJB_ERR_NO_SOLUTION &&
+           strstr(tpjb_ctx_message(ctx), scaled[m].why) != NULL;
+    } else {
+      const double re = st == 0 ? rc_recheck(&c, b, r, ctx) : NAN;
+      ok = st == 0 && r->converged && r->residual <= c.solver.tol &&
+           re <= 2.0 * c.solver.tol && r->eccentricity_ratio > 20.0;
+    }
+    if (!ok)
+      fprintf(stderr, "bench case %d x %g (%s): %s: %s\n", scaled[m].k,
+              scaled[m].f, kind, tpjb_strerror(st), tpjb_ctx_message(ctx));
+    CHECK(ok);
+    tpjb_bearing_destroy(&b);
+  }
   free(r);
   tpjb_ctx_destroy(&ctx);
   return test_report("verify_random_cases");
