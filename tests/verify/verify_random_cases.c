@@ -2,13 +2,11 @@
  * converges (residual <= tolerance; the residual recomputed from fresh
  * pads within 2 tolerances: the cold cavitated sets differ by round-off)
  * or ends in TPJB_ERR_NO_SOLUTION with a reason; never another error.
- * "Not converged" is the open part: with TPJB_RANDOM_STRICT=1 it fails
- * every such case (the goal; bench/bench_random_cases runs strict); by
- * default the test fails when more cases than the MAX_NOT_CONVERGED
- * measured for this seed end so (a ratchet: partial arcs loaded near an
- * edge, two-groove and multi-lobe bearings at e/C ~ 1 next to a groove
- * remain, docs/theory/equilibrium.md E6). Bench cases once not converged
- * are asserted one by one after the loop.
+ * "Not converged" fails with TPJB_RANDOM_STRICT=1 (bench/bench_random_cases
+ * runs strict); by default the test fails when more cases than the
+ * MAX_NOT_CONVERGED measured for this seed end so (0: a ratchet,
+ * docs/theory/equilibrium.md E6). Bench cases once not converged are
+ * asserted one by one after the loop.
  * TPJB_RANDOM_CASES=N changes the count (default 300),
  * TPJB_RANDOM_VERBOSE=1 prints every case. Six THD cases follow. */
 #include <stdlib.h>
@@ -18,7 +16,7 @@
 
 /* not-converged cases of seed 16, 300 HD + 6 THD cases (measured: none
  * since the polar search of E6 ends case 81, a partial arc loaded 11 deg
- * from its trailing edge, with exit 4) */
+ * from its trailing edge, with exit 4; bench_random_cases 3000: none) */
 #define MAX_NOT_CONVERGED 0
 
 int main(void) {
@@ -104,15 +102,35 @@ int main(void) {
       {2769, "no equilibrium on this mesh"},
       {1179, "load beyond the film's capacity"},
       {1368, "load beyond the film's capacity"},
-      {2942, "load beyond the film's capacity"}};
+      {2942, "load beyond the film's capacity"},
+      /* two-groove and multi-lobe bearings at e/C ~ 1 next to a groove,
+       * inconclusive (exit 3) until the polar search resolved the root
+       * where the force turns steeply as the film closes at a cell
+       * (safeguarded regula falsi, E6): a branch ending at the closed film
+       * below the load beside a fold pair above it (756, 918, 2460, 779),
+       * or every branch below the load (795, 2124, 2377, 2874) */
+      {756, "only where it is not the load's magnitude"},
+      {918, "only where it is not the load's magnitude"},
+      {2460, "only where it is not the load's magnitude"},
+      {779, "only where it is not the load's magnitude"},
+      {795, "load beyond the film's capacity"},
+      {2124, "load beyond the film's capacity"},
+      {2377, "load beyond the film's capacity"},
+      {2874, "load beyond the film's capacity"}};
   /* bench cases once not converged that converge, the residual recomputed
    * from fresh pads within 2 tolerances: 274 (two-groove, e/C = 0.996,
    * h_min 0.8 um at a groove) stalled at 2.65e-9 on PCG solves that met
    * the norm-wise test only (reynolds.md R14); 1638 (3 pads on linear
    * pivots, 7.9e4 N) is reached by the continuation in the load (E4);
    * partial arcs 694 and 1327 by Newton from the roots of a fold pair of
-   * the polar search across the load's magnitude (E6) */
-  static const int was3_conv[] = {274, 1638, 694, 1327};
+   * the polar search across the load's magnitude (E6);
+   * the polar search (E6); partial arcs 1038 and 2050 from a crossing
+   * where the force falls through the load's magnitude as the journal
+   * moves away from the arc (16 and 19 C_p from the centre), 2549 from a
+   * fold pair followed to the load's magnitude at 25.8 C_p (beyond the
+   * former reach of 20 clearances); 2632 (3 pads on linear pivots, free
+   * pitch, 6.6e5 N, e/C_b = 174) by the continuation's secant predictor */
+  static const int was3_conv[] = {274, 1638, 694, 1327, 1038, 2050, 2549, 2632};
   for (size_t m = 0; m < sizeof was3_conv / sizeof was3_conv[0]; m++) {
     tpjb_case c;
     char kind[96];
@@ -140,6 +158,40 @@ int main(void) {
     if (!ok)
       fprintf(stderr, "bench case %d (%s): %s: %s\n", was3[m].k, kind,
               tpjb_strerror(st), tpjb_ctx_message(ctx));
+    CHECK(ok);
+    tpjb_bearing_destroy(&b);
+  }
+  /* bench case 2050 (partial arc, S = 7.7) under lighter loads, where its
+   * equilibrium moves away from the arc (E6's polar search): at 0.3 of
+   * the load (S = 26) on a fold pair that the rung at 3/4 of the reach
+   * missed (its two roots 0.8 deg apart, within one attitude step),
+   * followed on past that rung to the load's magnitude (e/C = 35; exit 3
+   * before); at 0.05 (S = 150) the film force still exceeds the load 64
+   * clearances from the centre, where the film does not close: exit 4 */
+  static const struct { int k; double f; const char *why; } scaled[] = {
+      {2050, 0.3, NULL},
+      {2050, 0.05, "no equilibrium within 64 clearances"}};
+  for (size_t m = 0; m < sizeof scaled / sizeof scaled[0]; m++) {
+    tpjb_case c;
+    char kind[96];
+    tpjb_bearing *b = NULL;
+    int st = rc_make_case(seed, scaled[m].k, &c, kind, sizeof kind, ctx);
+    c.operating.load[0] *= scaled[m].f;
+    c.operating.load[1] *= scaled[m].f;
+    if (st == 0) st = tpjb_bearing_create(&c, ctx, &b);
+    if (st == 0) st = tpjb_bearing_solve_static(b, ctx, r);
+    int ok;
+    if (scaled[m].why) {
+      ok = st == TPJB_ERR_NO_SOLUTION &&
+           strstr(tpjb_ctx_message(ctx), scaled[m].why) != NULL;
+    } else {
+      const double re = st == 0 ? rc_recheck(&c, b, r, ctx) : NAN;
+      ok = st == 0 && r->converged && r->residual <= c.solver.tol &&
+           re <= 2.0 * c.solver.tol && r->eccentricity_ratio > 20.0;
+    }
+    if (!ok)
+      fprintf(stderr, "bench case %d x %g (%s): %s: %s\n", scaled[m].k,
+              scaled[m].f, kind, tpjb_strerror(st), tpjb_ctx_message(ctx));
     CHECK(ok);
     tpjb_bearing_destroy(&b);
   }
