@@ -23,7 +23,11 @@ extern "C" {
 
 typedef enum { TPJB_BEARING_TILTING_PAD = 0, TPJB_BEARING_FIXED } tpjb_bearing_type;
 typedef enum { TPJB_LEVEL_HD = 0, TPJB_LEVEL_THD, TPJB_LEVEL_TEHD } tpjb_level;
-typedef enum { TPJB_CAVITATION_REYNOLDS = 0 } tpjb_cavitation;
+/* model.cavitation; values equal TPJB_PAD_CAVITATION_* (pad.h) */
+typedef enum {
+  TPJB_CAVITATION_REYNOLDS = 0, /* Reynolds (Swift-Stieber) condition */
+  TPJB_CAVITATION_JFO = 1       /* mass-conserving, reynolds.md §7 */
+} tpjb_cavitation;
 
 
 typedef struct {

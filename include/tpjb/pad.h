@@ -50,7 +50,12 @@ typedef struct {
   double rho;        /* kg/m^3 */
   double p_side;     /* Pa at z = +-L/2 */
   double p_cav;      /* Pa */
+  int cavitation;    /* TPJB_PAD_CAVITATION_*: 0 the Reynolds condition
+                        (tpjb_reynolds_solve), 1 mass-conserving JFO
+                        (tpjb_reynolds_jfo_solve, reynolds.md §7) */
 } tpjb_pad_conditions;
+
+enum { TPJB_PAD_CAVITATION_REYNOLDS = 0, TPJB_PAD_CAVITATION_JFO = 1 };
 
 /* What to compute besides the forces. */
 enum {

@@ -268,6 +268,65 @@ void tpjb_reynolds_edge_flows(const tpjb_reynolds *r, double *lead,
  * (nx (nz+1)) of the last solution, kg/(m s); either may be NULL. */
 void tpjb_reynolds_face_fluxes(const tpjb_reynolds *r, double *qx, double *qz);
 
+/* ---- Mass-conserving cavitation (JFO / Elrod-Adams p-theta) ------------
+ * docs/theory/reynolds.md §7 (J1)-(J6). The same grid, coefficient arrays
+ * (kx, kz, cx, s) and boundary values as tpjb_reynolds_solve, with the
+ * fill fraction theta (oil share of the gap) as a second field:
+ *   div q + source = 0,  q_x = -kx dp/dx + theta cx,  q_z = -kz dp/dz,
+ *   source = theta (s + s_theta) + s_const                  (kg/(m^2 s))
+ *   p >= p_cav, theta <= 1, (p - p_cav)(1 - theta) = 0,
+ * the Couette flux of a face carried by the fill fraction of its upstream
+ * cell (cx > 0 required: the journal moves along +x). The film ruptures
+ * and re-forms where mass conservation puts it; every cell's balance
+ * holds, so the edge flows balance to round-off (lead - trail - side =
+ * the sources). For s = d(rho h)/dt at the cells, source = d(theta rho h)/dt
+ * with d theta/dt = 0 (a quasi-static film, the dynamic coefficients); a
+ * transient passes theta's time derivative through s_theta, s_const:
+ * implicit Euler over dt: s_theta = rho h/dt, s_const = -rho h_old
+ * theta_old/dt; a given rate: s_const = rho h dtheta/dt. After a successful
+ * solve tpjb_reynolds_pressure, _cavitated (theta < 1 cells), _stats_of,
+ * _edge_flows and _face_fluxes report the JFO solution. KLU on the direct
+ * path's pattern (analysed at the first JFO solve, refactorized after;
+ * no allocation in later solves), warm-started from the last set and
+ * tpjb_reynolds_predict's hint. */
+typedef struct {
+  double theta_lead;      /* fill fraction of the oil carried in at x = 0
+                             (not periodic), [0, 1]; 1 = flooded (default) */
+  const double *s_theta;  /* nx nz, kg/(m^2 s): added coefficient of theta
+                             in the source, NULL = 0 (borrowed, this call) */
+  const double *s_const;  /* nx nz, kg/(m^2 s): constant part of the source,
+                             NULL = 0 (borrowed, this call) */
+} tpjb_reynolds_jfo_params;
+
+/* theta_lead 1, no added source */
+void tpjb_reynolds_jfo_params_default(tpjb_reynolds_jfo_params *jp);
+
+/* Solve (J1)-(J3) with bc (p_lead, p_trail, p_side >= p_cav; max_iter;
+ * r_tol: a cavitated cell fills when theta > 1 + r_tol) and jp (NULL =
+ * defaults). Returns TPJB_SUCCESS, TPJB_ERR_INPUT (cx <= 0, a boundary
+ * below p_cav, a closed 360 deg film with no supply (J6)),
+ * TPJB_ERR_SINGULAR or TPJB_ERR_NOT_CONVERGED. */
+int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
+                            const tpjb_reynolds_jfo_params *jp,
+                            tpjb_ctx *ctx);
+
+/* Sensitivity of the last JFO solution with its set frozen (J5): the
+ * derivatives dkx, dkz, dcx (faces), ds (coefficient of theta, cells) and
+ * ds_const (constant source, cells) of the coefficients, any NULL for
+ * zero; out dp (nx nz, 0 on cavitated cells) and dtheta (nx nz, 0 on
+ * full-film cells; may be NULL). One triangular solve with the factors of
+ * the final set. */
+int tpjb_reynolds_jfo_sensitivity(tpjb_reynolds *r, const double *dkx,
+                                  const double *dkz, const double *dcx,
+                                  const double *ds, const double *ds_const,
+                                  double *dp, double *dtheta, tpjb_ctx *ctx);
+
+/* Fill fraction of the last JFO solve at the cells (nx nz) and on the
+ * x-faces ((nx+1) nz, the upstream cell's: the share of the Couette flux);
+ * borrowed, NULL without a JFO solution. */
+const double *tpjb_reynolds_jfo_theta(const tpjb_reynolds *r);
+const double *tpjb_reynolds_jfo_face_theta(const tpjb_reynolds *r);
+
 #ifdef __cplusplus
 }
 #endif

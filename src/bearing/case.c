@@ -440,9 +440,17 @@ static int check_model(const tpjb_case *c, tpjb_ctx *ctx) {
   if ((int)m->level < TPJB_LEVEL_HD || (int)m->level > TPJB_LEVEL_TEHD)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "model.level: unknown level %d",
                       (int)m->level);
-  if ((int)m->cavitation != TPJB_CAVITATION_REYNOLDS)
+  if ((int)m->cavitation != TPJB_CAVITATION_REYNOLDS &&
+      (int)m->cavitation != TPJB_CAVITATION_JFO)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "model.cavitation: unknown model %d",
                       (int)m->cavitation);
+  _Static_assert((int)TPJB_CAVITATION_JFO == TPJB_PAD_CAVITATION_JFO,
+                 "cavitation values of bearing.h and pad.h");
+  if (m->cavitation == TPJB_CAVITATION_JFO && m->level != TPJB_LEVEL_HD)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "model.cavitation: jfo is implemented for model.level "
+                      "hd only (the energy equation's streamers and the THD "
+                      "cavitation guards follow the Reynolds condition)");
   if (!isfinite(m->p_ambient))
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "model.ambient_pressure: must be finite, got %g Pa",

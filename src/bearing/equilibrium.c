@@ -208,6 +208,7 @@ static void conditions(const tpjb_bearing *B, tpjb_pad_conditions *cond) {
   cond->rho = tpjb_lubricant_density(B->lub, tpjb_operating_supply_temperature(&c->operating), NULL);
   cond->p_side = c->model.p_ambient;
   cond->p_cav = c->model.p_cav;
+  cond->cavitation = (int)c->model.cavitation;
 }
 
 /* Start of the journal on flexible pivots (E2): the pivot deflections

@@ -136,7 +136,10 @@ char *tpjb_io_case_json(const tpjb_case *c, tpjb_ctx *ctx) {
 
   json_t *mj = json_object();
   json_object_set_new(mj, "level", json_string(levels[c->model.level]));
-  json_object_set_new(mj, "cavitation", json_string("reynolds"));
+  json_object_set_new(mj, "cavitation",
+                        json_string(c->model.cavitation == TPJB_CAVITATION_JFO
+                                        ? "jfo"
+                                        : "reynolds"));
   json_object_set_new(mj, "cavitation_pressure_Pa", num(c->model.p_cav));
   json_object_set_new(mj, "energy", json_string(energy[c->model.energy]));
   json_object_set_new(mj, "mixing", json_string(mixing[c->model.mixing]));

@@ -1668,9 +1668,10 @@ static const int level_values[] = {TPJB_LEVEL_HD, TPJB_LEVEL_THD,
                                    TPJB_LEVEL_TEHD};
 static const enum_spec level_enum = {3, level_names, level_values, NULL, 7u};
 static const char *const cavitation_names[] = {"reynolds", "jfo"};
-static const int cavitation_values[] = {TPJB_CAVITATION_REYNOLDS, -1};
+static const int cavitation_values[] = {TPJB_CAVITATION_REYNOLDS,
+                                        TPJB_CAVITATION_JFO};
 static const enum_spec cavitation_enum = {2, cavitation_names,
-                                          cavitation_values, NULL, 1u};
+                                          cavitation_values, NULL, 3u};
 static const char *const energy_names[] = {"slices", "3d", "bulk"};
 static const enum_spec energy_enum = {3, energy_names, NULL, NULL, 0};
 

@@ -114,7 +114,10 @@ char *tpjb_io_summary_json(const tpjb_case *c, const tpjb_bearing_result *r,
     static const char *const en[] = {"slices", "3d", "bulk"};
     static const char *const mx[] = {"supply_flow", "plant", "carry_over"};
     json_t *mo = json_object();
-    json_object_set_new(mo, "cavitation", json_string("reynolds"));
+    json_object_set_new(mo, "cavitation",
+                        json_string(c->model.cavitation == TPJB_CAVITATION_JFO
+                                        ? "jfo"
+                                        : "reynolds"));
     json_object_set_new(mo, "cavitation_pressure_Pa", num(c->model.p_cav));
     json_object_set_new(mo, "energy", json_string(en[c->model.energy]));
     json_object_set_new(mo, "mixing", json_string(mx[c->model.mixing]));

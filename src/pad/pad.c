@@ -323,7 +323,9 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
   bc.p_trail = P->pp.p_trail;
   bc.p_side = cond->p_side;
   bc.p_cav = cond->p_cav;
-  st = tpjb_reynolds_solve(P->rey, &bc, ctx);
+  const int jfo = cond->cavitation == TPJB_PAD_CAVITATION_JFO;
+  st = jfo ? tpjb_reynolds_jfo_solve(P->rey, &bc, NULL, ctx)
+           : tpjb_reynolds_solve(P->rey, &bc, ctx);
   if (st < 0) return st;
   const double *p = tpjb_reynolds_pressure(P->rey);
 
@@ -364,10 +366,15 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
   /* Fill fractions of the cavitated cells from the Reynolds flows (the
    * same function as the energy equation's streamers, film.md F4). */
   const unsigned char *cav = tpjb_reynolds_cavitated(P->rey);
-  tpjb_film_fill_fraction(nx, nz, tpjb_reynolds_grid_of(P->rey)->periodic_x,
-                          P->half, tpjb_film_dx(P->film),
-                          tpjb_film_dz(P->film), P->qx, P->qz, cav, P->sx,
-                          P->fill);
+  if (jfo) { /* JFO: the solved theta (reynolds.md §7) */
+    memcpy(P->fill, tpjb_reynolds_jfo_theta(P->rey), sizeof(double) * (size_t)nc);
+    memcpy(P->sx, tpjb_reynolds_jfo_face_theta(P->rey), sizeof(double) * (size_t)nfx);
+  } else {
+    tpjb_film_fill_fraction(nx, nz, tpjb_reynolds_grid_of(P->rey)->periodic_x,
+                            P->half, tpjb_film_dx(P->film),
+                            tpjb_film_dz(P->film), P->qx, P->qz, cav, P->sx,
+                            P->fill);
+  }
   {
     int ncav = 0;
     double wet = 0.0, fmin = 1.0;
@@ -433,8 +440,10 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
         P->dkz[m] = 3.0 * kf * h * h * gz[m];
       }
       double *dpl = P->dpcol + (size_t)l * nc;
-      st = tpjb_reynolds_sensitivity(P->rey, P->dkx, P->dkz, P->dcx, NULL,
-                                     dpl, ctx);
+      st = jfo ? tpjb_reynolds_jfo_sensitivity(P->rey, P->dkx, P->dkz, P->dcx,
+                                               NULL, NULL, dpl, NULL, ctx)
+               : tpjb_reynolds_sensitivity(P->rey, P->dkx, P->dkz, P->dcx,
+                                           NULL, dpl, ctx);
       if (st < 0) {
         P->jac_mask = 0;
         return st;
@@ -451,8 +460,10 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
       const double *gc = tpjb_film_basis(P->film, TPJB_AT_CELLS, l);
       for (int m = 0; m < nc; m++) /* d s/d qdot */
         P->ds[m] = (pr ? pr->rhoc[m] : rho) * gc[m];
-      st = tpjb_reynolds_sensitivity(P->rey, NULL, NULL, NULL, P->ds, P->dp,
-                                     ctx);
+      st = jfo ? tpjb_reynolds_jfo_sensitivity(P->rey, NULL, NULL, NULL, P->ds,
+                                               NULL, P->dp, NULL, ctx)
+               : tpjb_reynolds_sensitivity(P->rey, NULL, NULL, NULL, P->ds,
+                                           P->dp, ctx);
       if (st < 0) return st;
       double col[TPJB_Q_COUNT];
       integrate_basis(P->film, P->dp, nc, P->dA, col);

@@ -152,6 +152,7 @@ void tpjb_reynolds_destroy(tpjb_reynolds **rp) {
   if (r->numeric) klu_free_numeric(&r->numeric, &r->common);
   if (r->symbolic) klu_free_symbolic(&r->symbolic, &r->common);
   tpjb__mg_destroy(&r->mg);
+  tpjb__jfo_destroy(r);
   void *arrays[] = {r->kx,      r->kz,       r->cx,      r->s,       r->p,
                     r->cav,     r->qx,       r->qz,      r->gx,      r->gz,
                     r->diag,    r->f0,       r->pw,      r->rw,      r->qxw,
@@ -1478,4 +1479,8 @@ void tpjb_reynolds_face_fluxes(const tpjb_reynolds *r, double *qx, double *qz) {
   if (qz)
     for (int f = 0; f < r->nfz; f++)
       qz[f] = r->qz[f] / r->dx;
+}
+
+int tpjb__reynolds_pattern(tpjb_reynolds *r, tpjb_ctx *ctx) {
+  return direct_alloc(r, ctx);
 }

@@ -146,6 +146,16 @@ struct tpjb_reynolds {
   unsigned char *cavp;  /* n, active set before the current update */
   unsigned long long hist_hash[TPJB__REYNOLDS_CYCLE_MEMORY];
   int hist_size[TPJB__REYNOLDS_CYCLE_MEMORY];
+
+  /* mass-conserving cavitation (reynolds_jfo.c, reynolds.md §7): its
+   * values, factors and solution; NULL until the first JFO solve */
+  struct tpjb__jfo *jfo;
 };
+
+/* The direct path's 5-point pattern and positions (Ap, Ai, pos_*), built
+ * once (reynolds.c); shared with the JFO solver. */
+int tpjb__reynolds_pattern(tpjb_reynolds *r, tpjb_ctx *ctx);
+/* Free the JFO state (called by tpjb_reynolds_destroy). */
+void tpjb__jfo_destroy(tpjb_reynolds *r);
 
 #endif
