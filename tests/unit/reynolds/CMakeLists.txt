@@ -14,3 +14,6 @@ tpjb_test(test_reynolds_timing SOURCES test_reynolds_timing.c LABELS slow
           DEPS tpjb_reynolds)
 tpjb_test(test_reynolds_mg SOURCES test_reynolds_mg.c LABELS unit
           DEPS tpjb_reynolds)
+# mass-conserving cavitation (reynolds.md §7.5)
+tpjb_test(test_reynolds_jfo SOURCES test_reynolds_jfo.c LABELS unit verify
+          DEPS tpjb_reynolds)
