@@ -451,6 +451,14 @@ static int check_model(const tpjb_case *c, tpjb_ctx *ctx) {
                       "model.cavitation: jfo is implemented for model.level "
                       "hd only (the energy equation's streamers and the THD "
                       "cavitation guards follow the Reynolds condition)");
+  if (m->cavitation == TPJB_CAVITATION_JFO && c->bearing.periodic &&
+      !(m->p_cav < m->p_ambient)) /* reynolds.md (J6) */
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "model.cavitation: jfo on a 360 deg film needs an oil "
+                      "supply: model.cavitation_pressure (%g Pa) must be "
+                      "below the ambient pressure (%g Pa) at the film's "
+                      "sides, which then feed it",
+                      m->p_cav, m->p_ambient);
   if (!isfinite(m->p_ambient))
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "model.ambient_pressure: must be finite, got %g Pa",
