@@ -1,4 +1,4 @@
-# a cavitation model that is not implemented yet
+# mass-conserving cavitation at THD (implemented for HD only)
 name: fail corpus base case
 bearing:
   type: tilting_pad
@@ -27,7 +27,7 @@ operating:
   supply: {temperature: 30 degC, pressure: 0, flow_per_pad: 3.75e-4}
   journal_temperature: 43 degC
 model:
-  level: hd
+  level: thd
   cavitation: jfo
   cavitation_pressure: 0
   energy: slices
