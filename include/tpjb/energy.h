@@ -90,6 +90,11 @@ typedef struct {
   const double *qx, *qz;
   const unsigned char *cavitated;
   const double *p;     /* Pa at cells, for mu(T, p) (may be NULL: p = 0) */
+  /* mass-conserving cavitation (reynolds.md §7): the solved fill fraction
+   * at the cells (nx nz) and x-faces ((nx+1) nz); the x-flux is then
+   * q = -kx G + fill_x cx, the Couette share carried by the oil. NULL: the
+   * Reynolds condition's streamers, marched from the fluxes (E6). */
+  const double *fill, *fill_x;
 } tpjb_energy_flow;
 
 /* Film properties for the Reynolds equation from the temperature field

@@ -446,11 +446,10 @@ static int check_model(const tpjb_case *c, tpjb_ctx *ctx) {
                       (int)m->cavitation);
   _Static_assert((int)TPJB_CAVITATION_JFO == TPJB_PAD_CAVITATION_JFO,
                  "cavitation values of bearing.h and pad.h");
-  if (m->cavitation == TPJB_CAVITATION_JFO && m->level != TPJB_LEVEL_HD)
+  if (m->cavitation == TPJB_CAVITATION_JFO && m->level == TPJB_LEVEL_TEHD)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "model.cavitation: jfo is implemented for model.level "
-                      "hd only (the energy equation's streamers and the THD "
-                      "cavitation guards follow the Reynolds condition)");
+                      "hd and thd (not tehd)");
   if (m->cavitation == TPJB_CAVITATION_JFO && c->bearing.periodic &&
       !(m->p_cav < m->p_ambient)) /* reynolds.md (J6) */
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,

@@ -402,12 +402,14 @@ static void layer_flows(tpjb_energy *E, const tpjb_energy_flow *F, double U) {
       int f = i + (nx + 1) * j;
       double h = F->hx[f], kx = E->rhox[f] * E->a2x[f] * h * h * h;
       double cx = E->rhox[f] * U * E->bx[f] * h;
-      double G = (cx - F->qx[f]) / kx; /* q = -kx G + cx */
+      /* q = -kx G + s cx, s = 1 but under JFO (the Couette share) */
+      const double sf = F->fill_x ? F->fill_x[f] : 1.0;
+      double G = (sf * cx - F->qx[f]) / kx;
       E->Gx[f] = G;
       double base = E->rhox[f] * h * E->dz;
       for (int k = 0; k < ny; k++) {
         size_t m = (size_t)f * ny + k;
-        E->mx[m] = base * (G * h * h * E->Px[m] + U * E->Cx[m]);
+        E->mx[m] = base * (G * h * h * E->Px[m] + sf * U * E->Cx[m]);
       }
     }
   for (int j = 0; j <= nz; j++)
@@ -425,9 +427,15 @@ static void layer_flows(tpjb_energy *E, const tpjb_energy_flow *F, double U) {
   /* streamers (E6): the fill fractions of the cavitated cells, from the
    * Reynolds face fluxes (the same function as the friction's), limit the
    * layer outflows through their east faces */
-  tpjb_film_fill_fraction(nx, nz, E->g.periodic_x, E->g.half, E->dx, E->dz,
-                          F->qx, F->qz, F->cavitated, E->sx, E->theta);
-  if (F->cavitated)
+  if (F->fill && F->fill_x) { /* JFO: solved, already in mx above */
+    memcpy(E->theta, F->fill, sizeof(double) * (size_t)(nx * nz));
+    memcpy(E->sx, F->fill_x, sizeof(double) * (size_t)E->nfx);
+  } else {
+    tpjb_film_fill_fraction(nx, nz, E->g.periodic_x, E->g.half, E->dx,
+                            E->dz, F->qx, F->qz, F->cavitated, E->sx,
+                            E->theta);
+  }
+  if (F->cavitated && !F->fill_x)
     for (int f = 0; f < E->nfx; f++)
       if (E->sx[f] != 1.0)
         for (int k = 0; k < ny; k++) E->mx[(size_t)f * ny + k] *= E->sx[f];

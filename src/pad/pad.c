@@ -32,6 +32,7 @@ struct tpjb_pad {
   unsigned jac_mask;
   int half;             /* half grid of a z-symmetric case (film.h) */
   double p_cav_base;
+  int jfo;              /* the last evaluation solved JFO (reynolds.md §7) */
 };
 
 /* Defaults of a pad (everything geometric must still be set). */
@@ -198,6 +199,8 @@ void tpjb_pad_flow(tpjb_pad *P, tpjb_energy_flow *fl) {
   fl->qz = P->qz;
   fl->cavitated = tpjb_reynolds_cavitated(P->rey);
   fl->p = tpjb_reynolds_pressure(P->rey);
+  fl->fill = P->jfo ? P->fill : NULL; /* JFO: the solved theta */
+  fl->fill_x = P->jfo ? P->sx : NULL;
 }
 
 void tpjb_pad_reset(tpjb_pad *p) {
@@ -327,6 +330,7 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
   st = jfo ? tpjb_reynolds_jfo_solve(P->rey, &bc, NULL, ctx)
            : tpjb_reynolds_solve(P->rey, &bc, ctx);
   if (st < 0) return st;
+  P->jfo = jfo;
   const double *p = tpjb_reynolds_pressure(P->rey);
 
   memset(out, 0, sizeof *out);

@@ -434,9 +434,6 @@ void tpjb_reynolds_reset(tpjb_reynolds *r) {
   if (r) r->warm = r->hinted = 0;
 }
 
-/* pin values (R22): held cavitated (released when not degenerate), or
- * frozen on either side by tpjb_reynolds_freeze_set (never released) */
-enum { PIN_CAV = 1, PIN_FROZEN_CAV = 2, PIN_FROZEN_FREE = 3 };
 
 int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
   if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");

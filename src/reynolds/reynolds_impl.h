@@ -152,6 +152,10 @@ struct tpjb_reynolds {
   struct tpjb__jfo *jfo;
 };
 
+/* pin values (R22): held cavitated (released when not degenerate), or
+ * frozen on either side by tpjb_reynolds_freeze_set (never released) */
+enum { PIN_CAV = 1, PIN_FROZEN_CAV = 2, PIN_FROZEN_FREE = 3 };
+
 /* The direct path's 5-point pattern and positions (Ap, Ai, pos_*), built
  * once (reynolds.c); shared with the JFO solver. */
 int tpjb__reynolds_pattern(tpjb_reynolds *r, tpjb_ctx *ctx);

@@ -415,6 +415,10 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
   else
     memset(J->cav, 0, (size_t)n);
   r->hinted = 0;
+  /* cells held by the caller (R22: an outer THD iteration's guard) keep
+   * their side in every iterate */
+  for (int c = 0; c < n; c++)
+    if (r->pin[c]) J->cav[c] = r->pin[c] != PIN_FROZEN_FREE;
   unsigned long long hash = 0;
   int size = 0, nhist = 0, monotone = 0, changes = 0;
   for (int c = 0; c < n; c++)
@@ -453,6 +457,7 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
     changes = 0;
     for (int c = 0; c < n; c++) {
       const unsigned char was = J->cav[c];
+      if (r->pin[c]) continue; /* held */
       J->cav[c] = was ? (monotone || !(J->th[c] > 1.0 + bc->r_tol))
                       : J->p[c] < p_cav;
       if (J->cav[c] != was) {
@@ -481,13 +486,19 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       }
     }
     if (changes == 0) {
-      double res = 0.0, viol = 0.0;
+      double res = 0.0, viol = 0.0, pin_miss = 0.0;
       int ncav = 0;
       for (int c = 0; c < n; c++) {
         res = fmax(res, fabs(J->res[c]));
         if (J->cav[c]) {
           ncav++;
           viol = fmax(viol, J->th[c] - 1.0);
+          /* a held cell over-filled: the pressure its excess would raise,
+           * one Jacobi step (theta - 1) d / a_cc (R22's measure) */
+          if (r->pin[c] && J->th[c] > 1.0)
+            pin_miss = fmax(pin_miss, (J->th[c] - 1.0) / J->colscale[c]);
+        } else if (r->pin[c] && J->p[c] < p_cav) {
+          pin_miss = fmax(pin_miss, p_cav - J->p[c]);
         }
       }
       memcpy(J->ps, J->p, (size_t)n * sizeof(double));
@@ -510,8 +521,8 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       r->stats.n_cavitated = ncav;
       r->stats.residual = res;
       r->stats.dual_violation = viol > 0.0 ? viol : 0.0;
-      r->stats.n_pinned = 0;
-      r->stats.pinned_pressure = 0.0;
+      r->stats.n_pinned = r->n_pinned;
+      r->stats.pinned_pressure = pin_miss;
       r->stats.linear_solver = TPJB_REYNOLDS_LINEAR_DIRECT;
       r->bc = *bc;
       J->bc = *bc;

@@ -3,7 +3,8 @@
 # coeffs and sweep exit 0 on a two axial-groove bearing, every pad's flows
 # in the summary balance (lead = trail + sides to 1e-10 of the lead flow;
 # under the Reynolds condition the top pad's do not), the case echo says
-# jfo, and the refusals (THD, an unfed 360 deg film) exit 2 located.
+# jfo, THD runs with balanced flows, and the refusals (TEHD, an unfed
+# 360 deg film) exit 2 located.
 # usage: test_jfo_cli.sh TPJB
 set -u
 TPJB=$1
@@ -62,8 +63,18 @@ sys.exit(0 if abs(f["side_leakage"]) <= 1e-10 * f["leading_edge"] else 1)' "$tmp
 check plain_unfed 2 "$TPJB" run plain-journal --set model.cavitation=jfo -o "$tmp/pu"
 checks=$((checks + 1))
 grep -q "model.cavitation: jfo on a 360 deg film needs an oil supply" "$tmp/err" || bad "unfed message: $(cat "$tmp/err")"
-check thd_refused 2 "$TPJB" run dtu-two-pad --set model.level=thd --set model.cavitation=jfo -o "$tmp/thd"
+check thd_jfo 0 "$TPJB" run dtu-two-pad --set model.level=thd --set model.cavitation=jfo -o "$tmp/thd" --json
+cp "$tmp/out" "$tmp/thd.json"
+balance "$tmp/thd.json" 1
 checks=$((checks + 1))
-grep -q "model.cavitation: jfo is implemented for model.level hd only" "$tmp/err" || bad "thd message: $(cat "$tmp/err")"
+python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+ok = all(abs(p["heat_balance"]["dissipation_W"] - p["power_loss_W"]) <= 2e-3 * p["power_loss_W"]
+         and abs(p["heat_balance"]["closure_W"]) <= 1e-6 * p["power_loss_W"] for p in d["pads"])
+sys.exit(0 if ok else 1)' "$tmp/thd.json" || bad "THD jfo: dissipation differs from the friction power or the heat balance does not close"
+check tehd_refused 2 "$TPJB" run florence-five-pad-tehd --set model.cavitation=jfo -o "$tmp/tehd"
+checks=$((checks + 1))
+grep -q "model.cavitation: jfo is implemented for model.level hd and thd (not tehd)" "$tmp/err" || bad "tehd message: $(cat "$tmp/err")"
 echo "test_jfo_cli: $checks checks, $fails failed"
 [ "$fails" -eq 0 ]

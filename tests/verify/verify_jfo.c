@@ -27,7 +27,12 @@
  *     derivatives differ (measured 2e-3 at the loaded pad's equilibrium,
  *     where +h drops one cell from the set); the Jacobian is the one of
  *     the set kept, so a side that changes the set count is replaced by
- *     the one-sided difference of the other side (truncation O(h/C)). */
+ *     the one-sided difference of the other side (truncation O(h/C)).
+ *  5. THD on the bearing of 1 (the thermal data of verify_friction): per
+ *     pad the energy equation's dissipation equals the friction power to
+ *     2e-3 (the discretization bound of verify_friction: central pressure
+ *     gradients of the friction against the dissipation's face
+ *     gradients), and the flows still balance to 1e-10. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -194,6 +199,37 @@ int main(void) {
       CHECK(rj->pads[i].n_cavitated == rr->pads[i].n_cavitated);
       CHECK(fabs(imbalance(&rj->pads[i])) <= 1e-10);
     }
+  }
+  /* 5. THD: the energy equation takes theta (its dissipation over the
+   * oil-filled share, the Couette layer flows carried by it) */
+  {
+    const char *sets[N_TWO + 6];
+    for (int k = 0; k < N_TWO; k++) sets[k] = two_groove[k];
+    sets[N_TWO + 0] = "model.level=thd";
+    sets[N_TWO + 1] = "lubricant.viscosity={model: walther, A: 23.16, B: "
+                      "3.84, log: ln, offset: 0.6, temperature_unit: K}";
+    sets[N_TWO + 2] = "lubricant.specific_heat=1962 J/(kg K)";
+    sets[N_TWO + 3] = "lubricant.conductivity=0.132 W/(m K)";
+    sets[N_TWO + 4] = "operating.supply={temperature: 40 degC, pressure: 0, "
+                      "flow_per_pad: 1e-3 m^3/s}";
+    sets[N_TWO + 5] = "mesh.film=20";
+    verify_load(ctx, c, "plain-journal", sets, N_TWO + 6);
+    CHECK(c->model.cavitation == TPJB_CAVITATION_JFO);
+    CHECK_STATUS(verify_solve(ctx, c, rj), 0);
+    for (int i = 0; i < rj->n_pads; i++) {
+      const tpjb_pad_result *p = &rj->pads[i];
+      printf("THD JFO pad %d: dissipation %.2f W, friction power %.2f W, "
+             "cavitated %.3f, wetted %.3f, flow imbalance %.1e, oil "
+             "lead %.4e trail %.4e m^3/s, T_max %.2f C\n",
+             i + 1, p->dissipation, p->power_loss, p->cavitated_fraction,
+             p->wetted_fraction, imbalance(p), p->flow_lead_oil,
+             p->flow_trail_oil, p->T_max - 273.15);
+      CHECK_CLOSE(p->dissipation, p->power_loss, 2e-3, 0);
+      CHECK(fabs(imbalance(p)) <= 1e-10);
+    }
+    printf("THD JFO: heat closure %.3g W of dissipation %.2f W\n",
+           rj->heat_closure, rj->dissipation);
+    CHECK_CLOSE(rj->dissipation, rj->power_loss, 2e-3, 0);
   }
   free(c), free(rj), free(rr);
   tpjb_ctx_destroy(&ctx);

@@ -1,4 +1,4 @@
-# mass-conserving cavitation at THD (implemented for HD only)
+# mass-conserving cavitation at TEHD (implemented for HD and THD)
 name: fail corpus base case
 bearing:
   type: tilting_pad
@@ -27,7 +27,7 @@ operating:
   supply: {temperature: 30 degC, pressure: 0, flow_per_pad: 3.75e-4}
   journal_temperature: 43 degC
 model:
-  level: thd
+  level: tehd
   cavitation: jfo
   cavitation_pressure: 0
   energy: slices
