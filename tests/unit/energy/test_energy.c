@@ -45,7 +45,8 @@ static void flow_free(flow_arrays *f) {
   free(f->hc); free(f->hx); free(f->hz); free(f->qx); free(f->qz);
 }
 static tpjb_energy_flow flow_of(const flow_arrays *f) {
-  tpjb_energy_flow fl = {f->hc, f->hx, f->hz, f->qx, f->qz, NULL, NULL};
+  tpjb_energy_flow fl = {f->hc, f->hx, f->hz, f->qx, f->qz, NULL, NULL,
+                         NULL, NULL};
   return fl;
 }
 
