@@ -270,8 +270,8 @@ static void jfo_balance(const tpjb_reynolds *r, const double *kx,
  * a free cell would have.  Columns are diagonally dominant with
  * non-positive off-diagonals (sig >= 0), so the diagonal pivots of LU
  * stay valid for every set: refactorization without pivoting. */
-static void jfo_assemble(tpjb_reynolds *r, const unsigned char *cav,
-                         const double *sig2) {
+static int jfo_assemble(tpjb_reynolds *r, const unsigned char *cav,
+                        const double *sig2, tpjb_ctx *ctx) {
   struct tpjb__jfo *J = r->jfo;
   const int nx = r->grid.nx, nz = r->grid.nz, n = r->n;
   const double dx = r->dx, dz = r->dz, area = dx * dz;
@@ -318,6 +318,12 @@ static void jfo_assemble(tpjb_reynolds *r, const unsigned char *cav,
                                             aliases face 0: same cx) */
     const double ce = r->cx[fe] * dz;
     const double d = ce + area * (r->s[c] + (sig2 ? sig2[c] : 0.0));
+    if (!(d > 0.0)) /* a film opening faster than the oil flows in */
+      return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
+                        "reynolds (jfo): cavitated cell (i, j) = (%d, %d) "
+                        "has no fill-fraction balance (Couette outflow "
+                        "%g kg/s + source coefficient %g kg/s <= 0)",
+                        i, j, ce, d - ce);
     const double sc = acc[c] / d;
     J->colscale[c] = sc;
     J->Ax[r->pos_diag[c]] += d * sc;
@@ -333,6 +339,7 @@ static void jfo_assemble(tpjb_reynolds *r, const unsigned char *cav,
       J->Ax[fpos] -= ce * sc;
     }
   }
+  return TPJB_SUCCESS;
 }
 
 static int jfo_factor(tpjb_reynolds *r, tpjb_ctx *ctx) {
@@ -432,7 +439,7 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       J->p[c] = J->cav[c] ? p_cav : (it == 1 && r->warm ? r->p[c] : p_cav);
       J->th[c] = 1.0;
     }
-    jfo_assemble(r, J->cav, jp.s_theta);
+    if ((st = jfo_assemble(r, J->cav, jp.s_theta, ctx))) return st;
     if ((st = jfo_factor(r, ctx))) return st;
     for (int k = 0; k < 2; k++) {
       jfo_balance(r, r->kx, r->kz, r->cx, r->s, jp.s_theta, jp.s_const, J->p,
@@ -527,7 +534,7 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       r->bc = *bc;
       J->bc = *bc;
       J->jp = jp;
-      J->jp.s_const = NULL; /* borrowed arrays are not kept */
+      J->jp.s_theta = J->jp.s_const = NULL; /* borrowed: not kept */
       J->have_solution = 1;
       r->warm = 1;
       return TPJB_SUCCESS;

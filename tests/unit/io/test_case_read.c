@@ -179,10 +179,15 @@ static void test_sets(void) {
 
   /* the same checks as the file, reported against the override */
   const char *e1[] = {"model.cavitation=jfo"};
-  CHECK_STATUS(tpjb_io_case_read("dtu-two-pad", e1, 1, &c, C), TPJB_ERR_INPUT);
-  CHECK_STR(tpjb_ctx_message(C), "--set model.cavitation=jfo: "
-                                 "model.cavitation: 'jfo' is not available "
-                                 "yet in this version (only reynolds)");
+  CHECK_STATUS(tpjb_io_case_read("dtu-two-pad", e1, 1, &c, C), TPJB_SUCCESS);
+  CHECK(c.model.cavitation == TPJB_CAVITATION_JFO);
+  CHECK_STATUS(tpjb_io_case_read("plain-journal", e1, 1, &c, C),
+               TPJB_ERR_INPUT);
+  CHECK_STR(tpjb_ctx_message(C),
+            "--set model.cavitation=jfo: model.cavitation: jfo on a 360 deg "
+            "film needs an oil supply: model.cavitation_pressure (0 Pa) must "
+            "be below the ambient pressure (0 Pa) at the film's sides, which "
+            "then feed it");
   /* pad moments of inertia (dynamic coefficients), SI or with a unit */
   const char *e1c[] = {"bearing.pads.inertia_tilt=2.5e-3 kg m^2",
                        "bearing.pads.inertia_pitch=25 g m^2"};
