@@ -33,7 +33,8 @@
  *    O(eps^2) ~ 1e-11, asserted 1e-7 of max |dp|), and dtheta too.
  * 4. Warm start: a repeated solve takes one active-set iteration and no
  *    allocation-visible change; a 360 deg film with its sides at p_cav is
- *    refused (no supply). */
+ *    refused (no supply).
+ * 5. Allocation failures in the first JFO solve's setup. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -165,6 +166,66 @@ static void pad2d_coeffs(tpjb_reynolds *r, int nx, int nz, double lx,
       kz[i + nx * j] = RHO * h * h * h / (12 * MU);
       if (dkz) dkz[i + nx * j] = 3.0 * RHO * h * h * dh / (12 * MU);
     }
+}
+
+/* Allocator that fails on the k-th call (counting from 0). */
+typedef struct {
+  int calls, fail_at;
+} fail_alloc;
+static void *fa_malloc(size_t size, void *u) {
+  fail_alloc *a = u;
+  return a->calls++ == a->fail_at ? NULL : malloc(size ? size : 1);
+}
+static void *fa_calloc(size_t n, size_t size, void *u) {
+  fail_alloc *a = u;
+  return a->calls++ == a->fail_at ? NULL : calloc(n ? n : 1, size ? size : 1);
+}
+static void fa_free(void *p, void *u) {
+  (void)u;
+  free(p);
+}
+
+/* 5. The first JFO solve allocates its structures (once): a failure of
+ * any of those allocations returns TPJB_ERR_NOMEM, leaves nothing
+ * leaked (ASan) and a later solve succeeds. */
+static void alloc_failures(void) {
+  const int nx = 12, nz = 6;
+  tpjb_reynolds_grid grid = {nx, nz, 0.06, 0.05, 0};
+  int k, ok = 0, bad = 0;
+  for (k = 0; k < 200 && !ok; k++) {
+    fail_alloc fa = {0, -1};
+    tpjb_allocator al = {fa_malloc, fa_calloc, fa_free, &fa};
+    tpjb_ctx *ctx = NULL;
+    if (tpjb_ctx_create(&al, &ctx)) continue;
+    tpjb_reynolds *r = NULL;
+    if (tpjb_reynolds_create(&grid, ctx, &r)) {
+      bad++;
+      tpjb_ctx_destroy(&ctx);
+      continue;
+    }
+    pad2d_coeffs(r, nx, nz, 0.06, 0.05, 0.0, NULL, NULL, NULL);
+    tpjb_reynolds_bc bc;
+    tpjb_reynolds_bc_default(&bc);
+    fa.calls = 0;
+    fa.fail_at = k; /* the k-th allocation of the first JFO solve */
+    const int st = tpjb_reynolds_jfo_solve(r, &bc, NULL, ctx);
+    if (st == TPJB_SUCCESS) {
+      ok = 1;
+    } else if (st != TPJB_ERR_NOMEM) {
+      bad++;
+    } else { /* retried with memory: it must complete */
+      fa.fail_at = -1;
+      if (tpjb_reynolds_jfo_solve(r, &bc, NULL, ctx) != TPJB_SUCCESS) bad++;
+    }
+    tpjb_reynolds_destroy(&r);
+    tpjb_ctx_destroy(&ctx);
+  }
+  printf("allocation failure injection: the first JFO solve survives "
+         "failures of each of its first %d allocations\n",
+         k - 1);
+  CHECK(ok);
+  CHECK(bad == 0);
+  CHECK(k - 1 >= 15); /* the state and its 14 arrays */
 }
 
 int main(void) {
@@ -303,6 +364,7 @@ int main(void) {
     CHECK(tpjb_reynolds_jfo_theta(r) == NULL);
     tpjb_reynolds_destroy(&r);
   }
+  alloc_failures();
   tpjb_ctx_destroy(&ctx);
   return test_report("test_reynolds_jfo");
 }
