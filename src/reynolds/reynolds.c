@@ -152,6 +152,7 @@ void tpjb_reynolds_destroy(tpjb_reynolds **rp) {
   if (r->numeric) klu_free_numeric(&r->numeric, &r->common);
   if (r->symbolic) klu_free_symbolic(&r->symbolic, &r->common);
   tpjb__mg_destroy(&r->mg);
+  tpjb__jfo_destroy(r);
   void *arrays[] = {r->kx,      r->kz,       r->cx,      r->s,       r->p,
                     r->cav,     r->qx,       r->qz,      r->gx,      r->gz,
                     r->diag,    r->f0,       r->pw,      r->rw,      r->qxw,
@@ -439,9 +440,6 @@ void tpjb_reynolds_reset(tpjb_reynolds *r) {
   if (r) r->warm = r->hinted = 0;
 }
 
-/* pin values (R22): held cavitated (released when not degenerate), or
- * frozen on either side by tpjb_reynolds_freeze_set (never released) */
-enum { PIN_CAV = 1, PIN_FROZEN_CAV = 2, PIN_FROZEN_FREE = 3 };
 
 int tpjb_reynolds_pin_cavitated(tpjb_reynolds *r, int cell, tpjb_ctx *ctx) {
   if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
@@ -1484,4 +1482,8 @@ void tpjb_reynolds_face_fluxes(const tpjb_reynolds *r, double *qx, double *qz) {
   if (qz)
     for (int f = 0; f < r->nfz; f++)
       qz[f] = r->qz[f] / r->dx;
+}
+
+int tpjb__reynolds_pattern(tpjb_reynolds *r, tpjb_ctx *ctx) {
+  return direct_alloc(r, ctx);
 }
