@@ -117,6 +117,7 @@ add_subdirectory(src/pad)
 add_subdirectory(src/system)
 add_subdirectory(src/bearing)
 add_subdirectory(src/dyncoef)
+add_subdirectory(src/transient)
 add_subdirectory(src/rotor)
 add_subdirectory(src/input)
 add_subdirectory(src/output)
@@ -126,7 +127,7 @@ add_subdirectory(src/sweep)
 
 # libtpjb: the whole library.
 add_library(tpjb INTERFACE)
-target_link_libraries(tpjb INTERFACE tpjb_sweep)
+target_link_libraries(tpjb INTERFACE tpjb_sweep tpjb_transient)
 
 add_subdirectory(cli)
 # issue 17: the shared library, its install (headers, libtpjb.so, tpjb.pc,

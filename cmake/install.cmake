@@ -7,7 +7,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(TPJB_MODULES tpjb_sweep tpjb_analysis tpjb_plot tpjb_output tpjb_input
-    tpjb_rotor tpjb_dyncoef tpjb_bearing tpjb_system tpjb_pad tpjb_pivot
+    tpjb_rotor tpjb_transient tpjb_dyncoef tpjb_bearing tpjb_system tpjb_pad tpjb_pivot
     tpjb_solid tpjb_supply tpjb_energy tpjb_reynolds tpjb_film tpjb_lubricant
     tpjb_core)
 file(WRITE ${PROJECT_BINARY_DIR}/tpjb_shared.c

@@ -13,5 +13,6 @@
 #include "tpjb/system.h"
 #include "tpjb/bearing.h"
 #include "tpjb/dyncoef.h"
+#include "tpjb/transient.h"
 #include "tpjb/rotor.h"
 #endif

@@ -21,3 +21,4 @@ tpjb_test(verify_rotor_jeffcott SOURCES verify_rotor_jeffcott.c LABELS verify DE
 tpjb_test(verify_rotor_mesh SOURCES verify_rotor_mesh.c LABELS verify)
 tpjb_test(verify_random_cases SOURCES verify_random_cases.c LABELS verify DEPS tpjb_bearing)
 tpjb_test(verify_jfo SOURCES verify_jfo.c LABELS verify)
+tpjb_test(verify_transient_rigid SOURCES verify_transient_rigid.c LABELS verify DEPS tpjb tpjb_lapacke)
