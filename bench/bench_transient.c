@@ -1,0 +1,51 @@
+/* Transient of a rigid journal (m = |W|/g) on florence-five-pad, HD,
+ * released 0.5 um (X and Y) off equilibrium, 0.1 s at the default rtol
+ * 1e-6, one output sample every 0.1 ms: wall seconds per simulated second
+ * (median of 5) and the integrator's counters. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "bench_common.h"
+#include "tpjb/io.h"
+#include "tpjb/tpjb.h"
+
+int main(void) {
+  tpjb_ctx *ctx = NULL;
+  tpjb_ctx_create(NULL, &ctx);
+  tpjb_case *c = malloc(sizeof *c);
+  tpjb_bearing_result *res = malloc(sizeof *res);
+  tpjb_bearing *b = NULL;
+  tpjb_transient *T = NULL;
+  if (tpjb_io_case_read("florence-five-pad", NULL, 0, c, ctx) ||
+      tpjb_bearing_create(c, ctx, &b) || tpjb_bearing_solve_static(b, ctx, res) ||
+      tpjb_transient_create(tpjb_bearing_system(b), NULL, NULL, ctx, &T)) {
+    fprintf(stderr, "bench_transient: %s\n", tpjb_ctx_message(ctx));
+    return 1;
+  }
+  double x0[TPJB_SYSTEM_MAX_DOFS];
+  tpjb_transient_base_state(T, x0);
+  x0[0] += 0.5e-6;
+  x0[1] += 0.5e-6;
+  const double t_end = 0.1;
+  double w[5];
+  tpjb_transient_stats st;
+  for (int r = 0; r < 5; r++) {
+    if (tpjb_transient_run(T, 0.0, x0, NULL, t_end, 1e-4, NULL, NULL, &st, ctx)) {
+      fprintf(stderr, "bench_transient: %s\n", tpjb_ctx_message(ctx));
+      return 1;
+    }
+    w[r] = st.wall / t_end;
+  }
+  printf("transient rigid journal florence-five-pad: %.3f wall s per simulated s "
+         "(median of 5); %ld steps, %ld rejected, %ld residuals, %ld jacobians, "
+         "%ld factorizations, %.2f film solves per step\n",
+         bench_median(w, 5), st.steps, st.rejected, st.residuals, st.jacobians,
+         st.factorizations, (double)(st.residuals + st.jacobians) / (double)st.steps);
+  tpjb_transient_destroy(&T);
+  tpjb_bearing_destroy(&b);
+  free(c);
+  free(res);
+  tpjb_ctx_destroy(&ctx);
+  return 0;
+}
