@@ -17,7 +17,10 @@
  *    the BDF's local error is controlled proportionally to rtol).
  * 3. From the equilibrium without perturbation the journal stays within
  *    1e-6 C_b (the equilibrium's residual, <= 1e-9 scaled, moves it by
- *    ~||K~^-1|| 1e-9 C_b, plus the integration error at atol 1e-9 C_b). */
+ *    ~||K~^-1|| 1e-9 C_b, plus the integration error at atol 1e-9 C_b).
+ * 4. Massless pads (their velocities algebraic: an index-1 DAE) against
+ *    the state space with the pads' M = 0, as in 1.
+ * 5. Bad arguments: TPJB_ERR_INPUT. */
 #include <lapacke.h>
 #include <complex.h>
 #include <stdlib.h>
@@ -81,6 +84,32 @@ static double max_journal_diff(const trace_t *a, const trace_t *b) {
   return d;
 }
 
+/* The exponent nearest the rotor mode from the trace, orders 3 and 2. */
+static void check_mode(const trace_t *tr, const double *xe, double dt,
+                       const tpjb_mode *rm) {
+  /* window 1-3 periods: the real pad-journal roots (-1.3e3 1/s and
+   * faster) are below 2e-4 of the mode there, and the response is still
+   * 1e4 times the integration error at rtol 1e-9. Order 3: the mode's pair
+   * and one real root for what is left of the slower real modes; order 2
+   * (the pair alone) as a second estimate. The forward and backward
+   * journal modes differ by 0.1 %: one pair stands for both. */
+  for (int P = 3; P >= 2; P--) {
+    double complex s[PMAX];
+    CHECK_STATUS(prony(tr, xe, 40, 120, P, dt, s), 0);
+    int best = 0;
+    for (int j = 1; j < P; j++)
+      if (cabs(s[j] - (rm->re + I * rm->im)) < cabs(s[best] - (rm->re + I * rm->im)))
+        best = j;
+    printf("rotor mode: state space s = %.6g %+.6g i (%.4f Hz), transient (order %d) "
+           "%.6g %+.6g i: frequency %+.3f %%, decay rate %+.3f %%\n",
+           rm->re, rm->im, rm->frequency_hz, P, creal(s[best]), cimag(s[best]),
+           100 * (cimag(s[best]) / rm->im - 1), 100 * (creal(s[best]) / rm->re - 1));
+    CHECK_CLOSE(cimag(s[best]), rm->im, 0.01, 0);
+    CHECK_CLOSE(creal(s[best]), rm->re, 0.01, 0);
+  }
+
+}
+
 int main(void) {
   tpjb_ctx *ctx = NULL;
   tpjb_ctx_create(NULL, &ctx);
@@ -134,26 +163,7 @@ int main(void) {
          "(%.3g wall s per simulated s)\n", st.samples, st.steps, st.rejected,
          st.nonlinear_fails, st.residuals, st.jacobians, st.factorizations, st.wall,
          t_end, st.wall / t_end);
-  /* window 1-3 periods: the real pad-journal roots (-1.3e3 1/s and
-   * faster) are below 2e-4 of the mode there, and the response is still
-   * 1e4 times the integration error at rtol 1e-9. Order 3: the mode's pair
-   * and one real root for what is left of the slower real modes; order 2
-   * (the pair alone) as a second estimate. The forward and backward
-   * journal modes differ by 0.1 %: one pair stands for both. */
-  for (int P = 3; P >= 2; P--) {
-    double complex s[PMAX];
-    CHECK_STATUS(prony(tr, xe, 40, 120, P, dt, s), 0);
-    int best = 0;
-    for (int j = 1; j < P; j++)
-      if (cabs(s[j] - (rm->re + I * rm->im)) < cabs(s[best] - (rm->re + I * rm->im)))
-        best = j;
-    printf("rotor mode: state space s = %.6g %+.6g i (%.4f Hz), transient (order %d) "
-           "%.6g %+.6g i: frequency %+.3f %%, decay rate %+.3f %%\n",
-           rm->re, rm->im, rm->frequency_hz, P, creal(s[best]), cimag(s[best]),
-           100 * (cimag(s[best]) / rm->im - 1), 100 * (creal(s[best]) / rm->re - 1));
-    CHECK_CLOSE(cimag(s[best]), rm->im, 0.01, 0);
-    CHECK_CLOSE(creal(s[best]), rm->re, 0.01, 0);
-  }
+  check_mode(tr, xe, dt, rm);
 
   /* 2. convergence as rtol tightens (5 periods) */
   const double rt[3] = {1e-6, 1e-8, 1e-10};
@@ -185,6 +195,45 @@ int main(void) {
   printf("equilibrium drift %.3e m = %.3e C_b over 5 periods (%ld steps)\n", drift,
          drift / Cb, st.steps);
   CHECK(drift <= 1e-6 * Cb);
+
+  /* 4. massless pads: their velocities algebraic (index-1 DAE), against
+   * the state space with M_pads = 0 */
+  {
+    tpjb_dyncoef_params dp;
+    tpjb_dyncoef_params_default(&dp);
+    dp.pad_inertia = 0;
+    CHECK_STATUS(tpjb_dyncoef_compute(b, &dp, f, ctx), 0);
+    CHECK_STATUS(tpjb_stability_full(f, m, stab, ctx), 0);
+    CHECK(stab->rotor_mode >= 0);
+    tpjb_transient *T0 = NULL;
+    tp.rtol = 1e-9;
+    tp.pad_inertia = 0;
+    CHECK_STATUS(tpjb_transient_create(S, NULL, &tp, ctx, &T0), 0);
+    const double dt0 = 2 * TPJB_PI / stab->modes[stab->rotor_mode].im / 40;
+    tr->ns = 0;
+    CHECK_STATUS(tpjb_transient_run(T0, 0.0, x0, NULL, 4 * 40 * dt0, dt0, record, tr,
+                                    &st, ctx), 0);
+    printf("massless pads: %ld steps, %ld residuals, %ld jacobians\n", st.steps,
+           st.residuals, st.jacobians);
+    if (stab->rotor_mode >= 0) check_mode(tr, xe, dt0, &stab->modes[stab->rotor_mode]);
+    tpjb_transient_destroy(&T0);
+  }
+
+  /* 5. bad arguments */
+  {
+    tpjb_transient *Tb = NULL;
+    tpjb_system_map_spec sp;
+    memset(&sp, 0, sizeof sp);
+    sp.journal = 1;
+    sp.slopes = 1;
+    CHECK_STATUS(tpjb_transient_create(S, &sp, NULL, ctx, &Tb), TPJB_ERR_INPUT);
+    CHECK(Tb == NULL);
+    tpjb_transient_params_default(&tp);
+    tp.rtol = 0;
+    CHECK_STATUS(tpjb_transient_create(S, NULL, &tp, ctx, &Tb), TPJB_ERR_INPUT);
+    CHECK_STATUS(tpjb_transient_run(T, 1.0, xe, NULL, 1.0, dt, NULL, NULL, NULL, ctx),
+                 TPJB_ERR_INPUT);
+  }
 
   tpjb_transient_destroy(&T);
   tpjb_transient_destroy(NULL);
