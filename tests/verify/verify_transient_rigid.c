@@ -20,7 +20,9 @@
  *    ~||K~^-1|| 1e-9 C_b, plus the integration error at atol 1e-9 C_b).
  * 4. Massless pads (their velocities algebraic: an index-1 DAE) against
  *    the state space with the pads' M = 0, as in 1.
- * 5. Bad arguments: TPJB_ERR_INPUT. */
+ * 5. Bad arguments: TPJB_ERR_INPUT.
+ * 6. No allocation through the library's allocator during a run (all of
+ *    it at create; IDA allocates in IDAInit). */
 #include <lapacke.h>
 #include <complex.h>
 #include <stdlib.h>
@@ -32,6 +34,23 @@
 
 #define MAXS 20000
 #define PMAX 8
+
+/* allocations through the context (the library's allocator) */
+static long n_alloc = 0;
+static void *count_malloc(size_t size, void *user) {
+  (void)user;
+  n_alloc++;
+  return malloc(size);
+}
+static void *count_calloc(size_t count, size_t size, void *user) {
+  (void)user;
+  n_alloc++;
+  return calloc(count, size);
+}
+static void count_free(void *ptr, void *user) {
+  (void)user;
+  free(ptr);
+}
 
 typedef struct {
   int n, ns;
@@ -112,7 +131,8 @@ static void check_mode(const trace_t *tr, const double *xe, double dt,
 
 int main(void) {
   tpjb_ctx *ctx = NULL;
-  tpjb_ctx_create(NULL, &ctx);
+  const tpjb_allocator counting = {count_malloc, count_calloc, count_free, NULL};
+  tpjb_ctx_create(&counting, &ctx);
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing_result *res = malloc(sizeof *res);
   tpjb_dyncoef_full *f = malloc(sizeof *f);
@@ -156,7 +176,10 @@ int main(void) {
   tpjb_transient *T9 = NULL;
   tp.rtol = 1e-9;
   CHECK_STATUS(tpjb_transient_create(S, NULL, &tp, ctx, &T9), 0);
+  const long alloc0 = n_alloc;
   CHECK_STATUS(tpjb_transient_run(T9, 0.0, x0, NULL, t_end, dt, record, tr, &st, ctx), 0);
+  printf("allocations through the context during the run: %ld\n", n_alloc - alloc0);
+  CHECK(n_alloc == alloc0);
   tpjb_transient_destroy(&T9);
   printf("rtol 1e-9: %ld samples, %ld steps, %ld rejected, %ld nonlinear fails, "
          "%ld residuals, %ld jacobians, %ld factorizations, %.3f s wall for %.4g s "
