@@ -82,6 +82,8 @@ typedef struct tpjb_transient tpjb_transient;
 int tpjb_transient_create(tpjb_system *S, const tpjb_system_map_spec *spec,
                           const tpjb_transient_params *p, tpjb_ctx *ctx,
                           tpjb_transient **out);
+/* Frees through the allocator of create's context (which must still
+ * live). */
 void tpjb_transient_destroy(tpjb_transient **tr);
 
 /* The map of x (n = map->n; y holds 2 n values). */

@@ -14,6 +14,7 @@
 struct tpjb_transient {
   tpjb_system *S;
   tpjb_ctx *ctx;            /* the context of the running call */
+  tpjb_ctx *actx;           /* the context of create (its allocator) */
   tpjb_transient_params p;
   tpjb_system_map map;
   int n;                    /* map.n; the state has 2 n entries */
@@ -107,7 +108,7 @@ static int jacobian_fn(realtype t, realtype cj, N_Vector yy, N_Vector yp,
 void tpjb_transient_destroy(tpjb_transient **trp) {
   if (!trp || !*trp) return;
   tpjb_transient *tr = *trp;
-  tpjb_ctx *ctx = tr->ctx;
+  tpjb_ctx *ctx = tr->actx;
   if (tr->ida) IDAFree(&tr->ida);
   if (tr->LS) SUNLinSolFree(tr->LS);
   if (tr->J) SUNMatDestroy(tr->J);
@@ -161,7 +162,7 @@ int tpjb_transient_create(tpjb_system *S, const tpjb_system_map_spec *spec,
   tpjb_transient *tr = tpjb_calloc(ctx, 1, sizeof *tr);
   if (!tr) return TPJB_ERR_NOMEM;
   tr->S = S;
-  tr->ctx = ctx;
+  tr->ctx = tr->actx = ctx;
   tr->p = *p;
   if (!(tr->p.atol > 0.0)) tr->p.atol = 1e-3 * tr->p.rtol;
   if (tr->p.max_steps <= 0) tr->p.max_steps = 20000;
@@ -346,6 +347,12 @@ int tpjb_transient_run(tpjb_transient *tr, double t0, const double *x0,
     if (flag < 0) {
       rc = fail_status(tr, flag, t, ctx);
       break;
+    }
+    /* a closed film at a trial state that smaller steps avoided is not
+     * the run's error */
+    if (tr->status) {
+      tr->status = 0;
+      tpjb_ctx_clear(ctx);
     }
     if (fn) {
       samples++;
