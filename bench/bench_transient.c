@@ -37,7 +37,11 @@ int main(void) {
     }
     w[r] = st.wall / t_end;
   }
-  printf("transient rigid journal florence-five-pad: %.3f wall s per simulated s "
+  /* the bench/run line: name, wall s per simulated s, steps,
+   * factorizations, cells; the counters in words on stderr */
+  printf("transient_rigid_five_pad %g %ld %ld %d\n", bench_median(w, 5), st.steps,
+         st.factorizations, 0);
+  fprintf(stderr, "transient rigid journal florence-five-pad: %.3f wall s per simulated s "
          "(median of 5); %ld steps, %ld rejected, %ld residuals, %ld jacobians, "
          "%ld factorizations, %.2f film solves per step\n",
          bench_median(w, 5), st.steps, st.rejected, st.residuals, st.jacobians,
