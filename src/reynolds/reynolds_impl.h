@@ -162,4 +162,103 @@ int tpjb__reynolds_pattern(tpjb_reynolds *r, tpjb_ctx *ctx);
 /* Free the JFO state (called by tpjb_reynolds_destroy). */
 void tpjb__jfo_destroy(tpjb_reynolds *r);
 
+/* Shared between the module's files, lowest first: reynolds_assemble.c
+ * (faces, fluxes, assembly, factorization), reynolds_linear.c (the linear
+ * solves: PCG on stale factors, direct and multigrid paths); reynolds.c
+ * (create, the active-set solve, sensitivities, flows) calls them, never
+ * the reverse (docs/dev/code.md "Layers"). */
+
+/* reynolds_assemble.c */
+/* out_c = sum over the faces of cell c of the outward mass flow
+ *         + s_c dx dz                                    (R3), kg/s
+ * = (A p - f)_c of the full-film system.  Face flows (R2) use kx, kz, cx on
+ * the faces; boundary faces take the half-cell gradient to the Dirichlet
+ * value (R4).  Any of kx, kz, cx, s may be NULL (zero): with the derivative
+ * arrays this is d(A p - f)/dq at fixed p (R12).  qx, qz (face flows along
+ * +x, +z, kg/s) may be NULL. */
+void tpjb__reynolds_cell_balance(const tpjb_reynolds *r, const double *kx,
+                                 const double *kz, const double *cx,
+                                 const double *s, const double *p,
+                                 const tpjb_reynolds_bc *bc, double *qx,
+                                 double *qz, double *out);
+int tpjb__reynolds_direct_setup(tpjb_reynolds *r, tpjb_ctx *ctx);
+/* Validate the caller's coefficients: k > 0 and finite (else the operator
+ * is not an M-matrix), cx and s finite, periodic seam consistent. */
+int tpjb__reynolds_check_coefficients(const tpjb_reynolds *r, tpjb_ctx *ctx);
+/* Face conductances (R4) and diagonal a_cc = sum of the cell's
+ * conductances, including boundary faces (R5). */
+void tpjb__reynolds_face_conductances(tpjb_reynolds *r);
+/* Full-film right side (R6):
+ *   f_c = -s_c dx dz - (net Couette outflow of c) + sum_bnd G_b p_b */
+void tpjb__reynolds_full_film_rhs(tpjb_reynolds *r, const tpjb_reynolds_bc *bc);
+/* Reduced system for the active set cav (R10): free rows keep the full
+ * operator but their couplings to cavitated cells move to the right side
+ * (p = p_cav there); a cavitated row becomes a_cc p_c = a_cc p_cav, with its
+ * couplings zeroed in both row and column, so A stays symmetric and the
+ * pattern (and the pivot sequence) never change.  This part: the right
+ * side. */
+void tpjb__reynolds_assemble_rhs(const tpjb_reynolds *r,
+                                 const unsigned char *cav, double p_cav,
+                                 double *rhs);
+/* The matrix of (R10) in CSC on the fixed pattern (direct path), and
+ * ||A||_inf. */
+void tpjb__reynolds_assemble_csc(tpjb_reynolds *r, const unsigned char *cav);
+void tpjb__reynolds_assemble(tpjb_reynolds *r, const unsigned char *cav,
+                             double p_cav, double *rhs);
+/* The matrix of (R10) as the five-point level-0 operator of the multigrid
+ * path (reynolds_mg.h: couplings cw to the west and cs to the south
+ * neighbour, zero where either cell is cavitated, and the diagonal), and
+ * ||A||_inf. */
+void tpjb__reynolds_assemble_mg(tpjb_reynolds *r, const unsigned char *cav);
+/* Numeric factorization of the current Ax on the fixed pattern: klu_refactor
+ * (same pivots), accepted when it succeeds and rcond >= RCOND_MIN; otherwise
+ * a fresh klu_factor with partial pivoting.  Both count in the stats. */
+int tpjb__reynolds_factorize(tpjb_reynolds *r, tpjb_ctx *ctx);
+
+/* reynolds_linear.c */
+double tpjb__reynolds_norm_inf(const double *v, int n);
+/* CG rate bound (R13) of the factors for the current coefficients:
+ * rho = (sqrt(kappa) - 1)/(sqrt(kappa) + 1), kappa = max/min over the faces
+ * of G / G_factored (a bound on cond(M^-1 A) for the same active set). */
+double tpjb__reynolds_drift_rho(const tpjb_reynolds *r);
+/* Solve the current system A x = b by PCG on the stale factors if allowed
+ * and promising (R15).  set is A's active set, x the start, ratio0 as in
+ * pcg_solve.  Returns the applications used, or a negative value:
+ * refactor. */
+int tpjb__reynolds_try_reuse(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
+                             const unsigned char *set, const double *b,
+                             double *x, double ratio0);
+/* The factors now belong to the current Ax, of active set `set`. */
+void tpjb__reynolds_mark_factored(tpjb_reynolds *r, const unsigned char *set);
+/* Expected applications of one PCG sensitivity from 0 with the current
+ * factors, for the active set `set` (R16). */
+int tpjb__reynolds_predict_sensitivity(const tpjb_reynolds *r,
+                                       const unsigned char *set);
+int tpjb__reynolds_check_bc(const tpjb_reynolds_bc *bc, tpjb_ctx *ctx);
+/* Path of a solve: the requested one, or for auto the one of create. */
+int tpjb__reynolds_pick_path(const tpjb_reynolds *r,
+                             const tpjb_reynolds_bc *bc);
+/* Build the structures of a path not built at create (once per solver;
+ * the only allocation of a solve). Allocation through the creating
+ * context, errors to the caller's. */
+int tpjb__reynolds_ensure_path(tpjb_reynolds *r, int path, tpjb_ctx *ctx);
+/* Numbers of the hierarchy for the current level-0 operator (R18-R20). */
+int tpjb__reynolds_mg_numeric(tpjb_reynolds *r, tpjb_ctx *ctx);
+/* Solve the current system A x = b of active set `set` on the multigrid
+ * path: PCG preconditioned by the V-cycle from the start in x (R20), to
+ * mg_rtol; if that fails, KLU on the same matrix (built on first use).
+ * b is not changed (it may not alias x). */
+int tpjb__reynolds_mg_system(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
+                             const unsigned char *set, const double *b,
+                             double *x, tpjb_ctx *ctx);
+/* Start of the first system of a solve on the multigrid path, into pw:
+ * the last solution, or the prediction of tpjb_reynolds_predict when that
+ * has the smaller residual (both exact on the cavitated rows). */
+void tpjb__reynolds_mg_start(tpjb_reynolds *r, int hinted, double p_cav);
+/* One active-set system on the direct path (R10, R13-R16): PCG on stale
+ * factors when allowed and promising, else refactorization and one solve.
+ * The iterate goes to r->pw. */
+int tpjb__reynolds_direct_system(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
+                                 int it, int *reuse, tpjb_ctx *ctx);
+
 #endif
