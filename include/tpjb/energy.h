@@ -138,6 +138,34 @@ typedef struct {
   long line_fallbacks;  /* ... and slices it left to the factorization */
 } tpjb_energy_result;
 
+/* Tolerances and limits of the solver's inner iterations (docs/dev/code.md
+ * rule 11; energy.md §4.1), fixed for an object's life unless set by
+ * tpjb_energy_set_params; the outer Gauss-Seidel tolerance and cap are
+ * gs_tol, gs_max of tpjb_energy_bc.  Defaults
+ * (tpjb_energy_params_default) and ranges in brackets. */
+typedef struct {
+  int line_max_sweeps;     /* line solver sweeps before the KLU fallback
+                              [40; >= 1] */
+  double line_rtol;        /* converged: max |dx| <= line_rtol max |x|
+                              [1e-15; (0, 1e-6]] */
+  double line_stall_rtol;  /* or max |dx| <= line_stall_rtol max |x| and
+                              the change no longer halves (stagnation at
+                              round-off) [1e-12; [line_rtol, 1e-6]] */
+  double line_stall_ratio; /* "no longer halves": dx >= ratio dx_prev
+                              [0.5; (0, 1)] */
+  double response_gs_scale; /* the unit-response solves of a commit use
+                               gs_tol times this (relative tolerance)
+                               [1e-3; (0, 1]] */
+  int response_max_sweeps;  /* pad response: block sweeps of the 3D forms
+                               [200; >= 1] */
+  double response_rtol;     /* pad response converged: max |dF| <=
+                               response_rtol (1 + max |dF|) [1e-9;
+                               (0, 1e-3]] */
+} tpjb_energy_params;
+
+/* Fill p with the defaults above. */
+void tpjb_energy_params_default(tpjb_energy_params *p);
+
 typedef struct tpjb_energy tpjb_energy;
 
 /* lub is borrowed and must outlive the object. */
@@ -152,6 +180,12 @@ void tpjb_energy_set_uniform(tpjb_energy *e, double T, tpjb_ctx *ctx);
  * pressure p at the cells, NULL = 0, for pressure-dependent viscosity). */
 void tpjb_energy_update_props(tpjb_energy *e, const double *p);
 const tpjb_energy_props *tpjb_energy_props_of(const tpjb_energy *e);
+/* Replace the tolerances (copied; checked against the ranges of
+ * tpjb_energy_params: TPJB_ERR_INPUT and nothing changed otherwise). */
+int tpjb_energy_set_params(tpjb_energy *e, const tpjb_energy_params *p,
+                           tpjb_ctx *ctx);
+/* The tolerances in use (borrowed, valid for the object's life). */
+const tpjb_energy_params *tpjb_energy_params_of(const tpjb_energy *e);
 
 /* Solve the energy equation for the given flow (computed with the current
  * properties), and its responses to unit changes of T_inlet, T_back and

@@ -180,6 +180,33 @@ typedef struct {
 
 typedef struct tpjb_reynolds tpjb_reynolds;
 
+/* Tolerances of the solver's numerics (docs/dev/code.md rule 11;
+ * reynolds.md §3.5, §3.7, R14, R22), fixed for a solver's life unless set
+ * by tpjb_reynolds_set_params.  The per-solve limits (active-set
+ * iterations, r_tol, PCG and multigrid caps) are in tpjb_reynolds_bc.
+ * Defaults (tpjb_reynolds_params_default) in brackets. */
+typedef struct {
+  /* PCG on stale factors (R14): a system counts as solved when
+   * ||b - A x||_inf <= pcg_rtol (||A||_inf ||x||_inf + ||b||_inf) [1e-15,
+   * 4.5 unit round-offs; range (0, 1e-6]] */
+  double pcg_rtol;
+  /* and in every row |b_c - (A x)_c| <= pcg_row_rtol (sum_t |A_ct| |x_t| +
+   * |b_c|) [1e-13; (0, 1e-6]] */
+  double pcg_row_rtol;
+  /* a refactorization whose KLU reciprocal condition estimate is below
+   * this is redone with fresh pivoting [1e-13; (0, 1e-3]] */
+  double rcond_min;
+  /* relative tolerance of the periodic seam check (face nx equal to face
+   * 0) [1e-8; (0, 1e-2]] */
+  double seam_rtol;
+  /* (R22) a pinned cell is released when the pressure it misses, -r_c/a_cc,
+   * exceeds this fraction of the pad's pressure scale [1e-3; (0, 1)] */
+  double pin_release;
+} tpjb_reynolds_params;
+
+/* Fill p with the defaults above. */
+void tpjb_reynolds_params_default(tpjb_reynolds_params *p);
+
 /* Allocate the coefficient arrays and analyse the pattern. */
 int tpjb_reynolds_create(const tpjb_reynolds_grid *grid, tpjb_ctx *ctx,
                          tpjb_reynolds **out);
@@ -239,6 +266,13 @@ void tpjb_reynolds_predict(tpjb_reynolds *r, const double *p_pred,
  * cavitation flags (1 = p held at p_cav). */
 const double *tpjb_reynolds_pressure(const tpjb_reynolds *r);
 const unsigned char *tpjb_reynolds_cavitated(const tpjb_reynolds *r);
+/* Replace the solver's tolerances (copied; checked against the ranges of
+ * tpjb_reynolds_params, TPJB_ERR_INPUT and nothing changed otherwise).
+ * They apply from the next solve or sensitivity on. */
+int tpjb_reynolds_set_params(tpjb_reynolds *r, const tpjb_reynolds_params *p,
+                             tpjb_ctx *ctx);
+/* The tolerances in use (borrowed, valid for the solver's life). */
+const tpjb_reynolds_params *tpjb_reynolds_params_of(const tpjb_reynolds *r);
 const tpjb_reynolds_stats *tpjb_reynolds_stats_of(const tpjb_reynolds *r);
 
 /* Sensitivity of the last solution to a parameter q, with the cavitated set

@@ -107,6 +107,15 @@ typedef struct {
                                  tpjb_solid_set_support_stiffness (one
                                  solve per patch node at create); 0: the
                                  stiffness stays support_stiffness */
+  /* tolerances (docs/dev/code.md rule 11), defaults in brackets: */
+  double rcond_min;      /* a factorized conduction or stiffness matrix
+                            with CHOLMOD's reciprocal condition estimate
+                            not above this is singular (TPJB_ERR_SINGULAR)
+                            [1e-14; (0, 1)] */
+  double ritz_drop_rtol; /* MODAL: a candidate Ritz vector whose K-norm^2
+                            after K-orthogonalization is not above this
+                            fraction of its norm^2 before is dropped as
+                            dependent (solid.md §6) [1e-10; (0, 1e-3]] */
 } tpjb_solid_params;
 
 /* Steel body, no babbitt, h_conv 50, FULL, 16 modes; geometry unset. */

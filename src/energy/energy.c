@@ -16,6 +16,61 @@ void tpjb_energy_bc_default(tpjb_energy_bc *bc) {
   bc->gs_max = 200;
 }
 
+void tpjb_energy_params_default(tpjb_energy_params *p) {
+  if (!p) return;
+  p->line_max_sweeps = 40;
+  p->line_rtol = 1e-15;
+  p->line_stall_rtol = 1e-12;
+  p->line_stall_ratio = 0.5;
+  p->response_gs_scale = 1e-3;
+  p->response_max_sweeps = 200;
+  p->response_rtol = 1e-9;
+}
+
+/* lo < v <= hi (lo <= v when lo_closed); NaN fails */
+static int param_in(tpjb_ctx *ctx, const char *name, double v, double lo,
+                    int lo_closed, double hi, int hi_open) {
+  if ((lo_closed ? v >= lo : v > lo) && (hi_open ? v < hi : v <= hi))
+    return TPJB_SUCCESS;
+  return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "energy: %s = %g must be in %c%g, %g%c", name, v,
+                    lo_closed ? '[' : '(', lo, hi, hi_open ? ')' : ']');
+}
+
+int tpjb_energy_set_params(tpjb_energy *e, const tpjb_energy_params *p,
+                           tpjb_ctx *ctx) {
+  if (!e || !p || !ctx)
+    return ctx ? TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                            "energy: set_params needs an object and params")
+               : TPJB_ERR_INPUT;
+  if (p->line_max_sweeps < 1)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "energy: line_max_sweeps = %d must be >= 1",
+                      p->line_max_sweeps);
+  if (p->response_max_sweeps < 1)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "energy: response_max_sweeps = %d must be >= 1",
+                      p->response_max_sweeps);
+  int st = param_in(ctx, "line_rtol", p->line_rtol, 0.0, 0, 1e-6, 0);
+  if (!st)
+    st = param_in(ctx, "line_stall_rtol", p->line_stall_rtol, p->line_rtol, 1,
+                  1e-6, 0);
+  if (!st)
+    st = param_in(ctx, "line_stall_ratio", p->line_stall_ratio, 0.0, 0, 1.0, 1);
+  if (!st)
+    st = param_in(ctx, "response_gs_scale", p->response_gs_scale, 0.0, 0, 1.0,
+                  0);
+  if (!st)
+    st = param_in(ctx, "response_rtol", p->response_rtol, 0.0, 0, 1e-3, 0);
+  if (st) return st;
+  e->prm = *p;
+  return TPJB_SUCCESS;
+}
+
+const tpjb_energy_params *tpjb_energy_params_of(const tpjb_energy *e) {
+  return &e->prm;
+}
+
 void tpjb_energy_destroy(tpjb_energy **e) {
   if (!e || !*e) return;
   tpjb_energy *E = *e;
@@ -25,15 +80,14 @@ void tpjb_energy_destroy(tpjb_energy **e) {
     tpjb_free(E->ctx, E->numeric);
   }
   if (E->symbolic) klu_free_symbolic(&E->symbolic, &E->common);
-  void *arrays[] = {E->T,   E->fl,   E->cp,  E->kk,   E->rho_c, E->a2c,
-                    E->bcell, E->i0c, E->theta, E->a2x, E->bx,  E->rhox,
-                    E->Px,  E->Cx,   E->a2z, E->rhoz, E->Pz,    E->flf,
-                    E->mx,  E->mz,   E->mxi, E->Gx,   E->Gz,    E->sx,
-                    E->Ap,  E->Ai,   E->pos, E->Ax,   E->rhs0,  E->cS,
-                    E->cN,  E->dJ,   E->b,   E->Tn,   E->X,     E->rIn,
-                    E->rBack, E->XIn, E->XBack, E->qpad, E->Tface,
-                    E->dP,  E->lw,   E->le,  E->tl,   E->tp,    E->tu,
-                    E->lwk, E->lb,   E->lx};
+  void *arrays[] = {
+      E->T,     E->fl,  E->cp,  E->kk,   E->rho_c, E->a2c, E->bcell, E->i0c,
+      E->theta, E->a2x, E->bx,  E->rhox, E->Px,    E->Cx,  E->a2z,   E->rhoz,
+      E->Pz,    E->flf, E->mx,  E->mz,   E->mxi,   E->Gx,  E->Gz,    E->sx,
+      E->Ap,    E->Ai,  E->pos, E->Ax,   E->rhs0,  E->cS,  E->cN,    E->dJ,
+      E->b,     E->Tn,  E->X,   E->rIn,  E->rBack, E->XIn, E->XBack, E->qpad,
+      E->Tface, E->dP,  E->lw,  E->le,   E->tl,    E->tp,  E->tu,    E->lwk,
+      E->lb,    E->lx};
   for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++)
     tpjb_free(E->ctx, arrays[k]);
   tpjb_free(E->ctx, E);
@@ -46,22 +100,26 @@ const tpjb_energy_grid *tpjb_energy_grid_of(const tpjb_energy *e) {
 const tpjb_energy_props *tpjb_energy_props_of(const tpjb_energy *e) {
   return &e->props;
 }
-const double *tpjb_energy_temperature(const tpjb_energy *e) { return e->T; }
-const double *tpjb_energy_solved(const tpjb_energy *e) { return e->Tn; }
+const double *tpjb_energy_temperature(const tpjb_energy *e) {
+  return e->T;
+}
+const double *tpjb_energy_solved(const tpjb_energy *e) {
+  return e->Tn;
+}
 size_t tpjb_energy_size(const tpjb_energy *e) {
   return (size_t)e->nc * (size_t)e->ny;
 }
 int tpjb_energy_set_temperature(tpjb_energy *e, const double *T,
                                 tpjb_ctx *ctx) {
-  if (!e || !T)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "energy: NULL argument");
+  if (!e || !T) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "energy: NULL argument");
   const size_t nl = tpjb_energy_size(e);
   memcpy(e->T, T, nl * sizeof(double));
   return TPJB_SUCCESS;
 }
 void tpjb_energy_relax(tpjb_energy *e, double omega) {
   const size_t nl = tpjb_energy_size(e);
-  for (size_t m = 0; m < nl; m++) e->T[m] += omega * (e->Tn[m] - e->T[m]);
+  for (size_t m = 0; m < nl; m++)
+    e->T[m] += omega * (e->Tn[m] - e->T[m]);
 }
 
 int tpjb_energy_create(const tpjb_energy_grid *g, const tpjb_lubricant *lub,
@@ -77,6 +135,7 @@ int tpjb_energy_create(const tpjb_energy_grid *g, const tpjb_lubricant *lub,
   tpjb_energy *E = tpjb_calloc(ctx, 1, sizeof *E);
   if (!E) return TPJB_ERR_NOMEM;
   E->ctx = ctx;
+  tpjb_energy_params_default(&E->prm);
   E->lub = lub;
   E->g = *g;
   E->g.ny = ny;
@@ -96,10 +155,10 @@ int tpjb_energy_create(const tpjb_energy_grid *g, const tpjb_lubricant *lub,
                nfzl = (size_t)E->nfz * ny, nc = (size_t)E->nc;
   const size_t nfx = (size_t)E->nfx, nfz = (size_t)E->nfz, ns = (size_t)E->ns;
   int ok = 1;
-#define ALLOC(p, n)                                                          \
-  do {                                                                       \
-    E->p = tpjb_calloc(ctx, (n), sizeof *E->p);                              \
-    ok = ok && E->p;                                                         \
+#define ALLOC(p, n)                                                            \
+  do {                                                                         \
+    E->p = tpjb_calloc(ctx, (n), sizeof *E->p);                                \
+    ok = ok && E->p;                                                           \
   } while (0)
   ALLOC(T, nl);
   ALLOC(fl, nl);

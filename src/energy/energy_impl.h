@@ -18,6 +18,7 @@ enum { SLOT_SELF, SLOT_W, SLOT_E, SLOT_S, SLOT_N, SLOT_COUNT };
 
 struct tpjb_energy {
   tpjb_ctx *ctx;
+  tpjb_energy_params prm; /* tolerances (tpjb_energy_set_params) */
   const tpjb_lubricant *lub;
   tpjb_energy_grid g;
   int nx, ny, nz, nc, nfx, nfz, ns; /* ns = nx ny unknowns per slice */

@@ -46,7 +46,7 @@ static int line_prepare(tpjb_energy *E) {
  * of sweeps, or -1. */
 enum { NR = 4 };
 static int line_solve(tpjb_energy *E, const double *b, double *x) {
-  const int nx = E->nx, ny = E->ny, max_sweeps = 40;
+  const int nx = E->nx, ny = E->ny, max_sweeps = E->prm.line_max_sweeps;
   double *w = E->lwk, dprev[NR];
   for (int r = 0; r < NR; r++) dprev[r] = INFINITY;
   for (int sweep = 0; sweep < max_sweeps; sweep++) {
@@ -83,8 +83,9 @@ static int line_solve(tpjb_energy *E, const double *b, double *x) {
     for (int r = 0; r < NR; r++) {
       if (!isfinite(dmax[r])) return -1;
       /* converged to round-off, or stagnating there */
-      done &= dmax[r] <= 1e-15 * xmax[r] ||
-              (dmax[r] <= 1e-12 * xmax[r] && dmax[r] >= 0.5 * dprev[r]);
+      done &= dmax[r] <= E->prm.line_rtol * xmax[r] ||
+              (dmax[r] <= E->prm.line_stall_rtol * xmax[r] &&
+               dmax[r] >= E->prm.line_stall_ratio * dprev[r]);
       dprev[r] = dmax[r];
     }
     if (done) return sweep + 1;
@@ -196,9 +197,9 @@ int tpjb_energy_solve(tpjb_energy *E, const tpjb_energy_flow *F,
     int n = 0, bad = 0;
     bad |= sweeps(E, wb, E->Tn, bc->gs_tol, bc->gs_max, &n);
     /* responses to unit boundary changes: relative tolerance */
-    bad |= sweeps(E, wi, E->XIn, 1e-3 * bc->gs_tol, bc->gs_max, &n);
-    bad |= sweeps(E, wk, E->XBack, 1e-3 * bc->gs_tol, bc->gs_max, &n);
-    bad |= sweeps(E, wj, E->X, 1e-3 * bc->gs_tol, bc->gs_max, &n);
+    bad |= sweeps(E, wi, E->XIn, E->prm.response_gs_scale * bc->gs_tol, bc->gs_max, &n);
+    bad |= sweeps(E, wk, E->XBack, E->prm.response_gs_scale * bc->gs_tol, bc->gs_max, &n);
+    bad |= sweeps(E, wj, E->X, E->prm.response_gs_scale * bc->gs_tol, bc->gs_max, &n);
     res->gs_sweeps = n;
     if (bad)
       return TPJB_ERROR(ctx, TPJB_ERR_NOT_CONVERGED,
@@ -368,7 +369,7 @@ int tpjb_energy_pad_response(tpjb_energy *E, const double *dT, double *dq,
   const size_t nl = (size_t)E->nc * ny;
   memset(F, 0, sizeof(double) * nl);
   const int coupled = E->g.form != TPJB_ENERGY_SLICES;
-  const int sweeps_max = coupled ? 200 : 1;
+  const int sweeps_max = coupled ? E->prm.response_max_sweeps : 1;
   for (int sweep = 0; sweep < sweeps_max; sweep++) {
     double dmax = 0.0;
     for (int t = 0; t < nz; t++) {
@@ -393,7 +394,7 @@ int tpjb_energy_pad_response(tpjb_energy *E, const double *dT, double *dq,
         F[off + n] = E->b[n];
       }
     }
-    if (!coupled || dmax <= 1e-9 * (1.0 + dmax)) break;
+    if (!coupled || dmax <= E->prm.response_rtol * (1.0 + dmax)) break;
   }
   for (int j = 0; j < nz; j++)
     for (int i = 0; i < nx; i++) {

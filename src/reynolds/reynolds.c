@@ -53,6 +53,44 @@ int tpjb_reynolds_linear_solver_of_name(const char *name) {
   return -1;
 }
 
+void tpjb_reynolds_params_default(tpjb_reynolds_params *p) {
+  if (!p) return;
+  p->pcg_rtol = TPJB__REYNOLDS_PCG_RTOL_DEFAULT;
+  p->pcg_row_rtol = TPJB__REYNOLDS_PCG_ROW_RTOL_DEFAULT;
+  p->rcond_min = TPJB__REYNOLDS_RCOND_MIN_DEFAULT;
+  p->seam_rtol = TPJB__REYNOLDS_SEAM_RTOL_DEFAULT;
+  p->pin_release = TPJB__REYNOLDS_PIN_RELEASE_DEFAULT;
+}
+
+/* v in (0, hi] (open at hi when hi_open); NaN fails */
+static int param_in(tpjb_ctx *ctx, const char *name, double v, double hi,
+                    int hi_open) {
+  if (v > 0.0 && (hi_open ? v < hi : v <= hi)) return TPJB_SUCCESS;
+  return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "reynolds: %s = %g must be in (0, %g%c", name, v, hi,
+                    hi_open ? ')' : ']');
+}
+
+int tpjb_reynolds_set_params(tpjb_reynolds *r, const tpjb_reynolds_params *p,
+                             tpjb_ctx *ctx) {
+  if (!r || !p || !ctx)
+    return ctx ? TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                            "reynolds: set_params needs a solver and params")
+               : TPJB_ERR_INPUT;
+  int st = param_in(ctx, "pcg_rtol", p->pcg_rtol, 1e-6, 0);
+  if (!st) st = param_in(ctx, "pcg_row_rtol", p->pcg_row_rtol, 1e-6, 0);
+  if (!st) st = param_in(ctx, "rcond_min", p->rcond_min, 1e-3, 0);
+  if (!st) st = param_in(ctx, "seam_rtol", p->seam_rtol, 1e-2, 0);
+  if (!st) st = param_in(ctx, "pin_release", p->pin_release, 1.0, 1);
+  if (st) return st;
+  r->prm = *p;
+  return TPJB_SUCCESS;
+}
+
+const tpjb_reynolds_params *tpjb_reynolds_params_of(const tpjb_reynolds *r) {
+  return &r->prm;
+}
+
 void tpjb_reynolds_destroy(tpjb_reynolds **rp) {
   if (!rp || !*rp) return;
   tpjb_reynolds *r = *rp;
@@ -101,6 +139,7 @@ int tpjb_reynolds_create(const tpjb_reynolds_grid *grid, tpjb_ctx *ctx,
   if (!r) return TPJB_ERR_NOMEM;
   r->ctx = ctx;
   r->grid = *grid;
+  tpjb_reynolds_params_default(&r->prm);
   r->grid.periodic_x = grid->periodic_x ? 1 : 0;
   const int nx = grid->nx, nz = grid->nz;
   r->n = nx * nz;
@@ -356,7 +395,7 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       /* (R22) a cell held cavitated that would take more than the
        * release fraction of the pressure scale is not degenerate: freed */
       if (r->pin[c] == PIN_CAV &&
-          -r->rw[c] > TPJB__REYNOLDS_PIN_RELEASE * pscale * r->diag[c]) {
+          -r->rw[c] > r->prm.pin_release * pscale * r->diag[c]) {
         r->pin[c] = 0;
         r->n_pinned--;
         r->stats.pins_released++;

@@ -272,7 +272,7 @@ int tpjb__reynolds_check_coefficients(const tpjb_reynolds *r, tpjb_ctx *ctx) {
   if (r->grid.periodic_x)
     for (int j = 0; j < nz; j++) {
       const int f0 = (nx + 1) * j, f1 = f0 + nx;
-      const double tol = TPJB__REYNOLDS_SEAM_RTOL;
+      const double tol = r->prm.seam_rtol;
       if (fabs(r->kx[f1] - r->kx[f0]) > tol * fmax(r->kx[f0], r->kx[f1]) ||
           fabs(r->cx[f1] - r->cx[f0]) >
               tol * fmax(fabs(r->cx[f0]), fabs(r->cx[f1])))
@@ -460,7 +460,7 @@ int tpjb__reynolds_factorize(tpjb_reynolds *r, tpjb_ctx *ctx) {
     r->stats.factorizations++;
     if (klu_refactor(r->Ap, r->Ai, r->Ax, r->symbolic, r->numeric, cm) &&
         cm->status == KLU_OK && klu_rcond(r->symbolic, r->numeric, cm) &&
-        cm->rcond >= TPJB__REYNOLDS_RCOND_MIN) /* false for NaN too */
+        cm->rcond >= r->prm.rcond_min) /* false for NaN too */
       return TPJB_SUCCESS;
     klu_free_numeric(&r->numeric, cm);
   }
@@ -472,7 +472,7 @@ int tpjb__reynolds_factorize(tpjb_reynolds *r, tpjb_ctx *ctx) {
                       "klu_factor");
   if (r->numeric && cm->status == KLU_OK &&
       klu_rcond(r->symbolic, r->numeric, cm) &&
-      cm->rcond >= TPJB__REYNOLDS_RCOND_MIN)
+      cm->rcond >= r->prm.rcond_min)
     return TPJB_SUCCESS;
   const int col = cm->singular_col, nx = r->grid.nx;
   if (r->numeric) klu_free_numeric(&r->numeric, cm);
@@ -484,7 +484,7 @@ int tpjb__reynolds_factorize(tpjb_reynolds *r, tpjb_ctx *ctx) {
   return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
                     "reynolds: ill-conditioned Reynolds matrix, rcond = %g < "
                     "%g (KLU status %d)",
-                    cm->rcond, TPJB__REYNOLDS_RCOND_MIN, cm->status);
+                    cm->rcond, r->prm.rcond_min, cm->status);
 }
 
 int tpjb__reynolds_pattern(tpjb_reynolds *r, tpjb_ctx *ctx) {

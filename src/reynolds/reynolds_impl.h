@@ -19,7 +19,7 @@
  * below this is redone by klu_factor with fresh partial pivoting.  The
  * matrices here are SPD M-matrices whose scaled pivots stay O(1e-2..1), so
  * this only triggers on degenerate input (e.g. denormal coefficients). */
-#define TPJB__REYNOLDS_RCOND_MIN 1e-13
+#define TPJB__REYNOLDS_RCOND_MIN_DEFAULT 1e-13
 
 /* Preconditioned conjugate gradients on stale factors (reynolds.md §3.5,
  * R14): a linear system A x = b counts as solved when the true residual
@@ -29,13 +29,15 @@
  * and PCG reaches the same floor, so this is attainable; 1e-13 is not
  * tight enough: it let pressures differ from the direct solution by
  * 7e-12 of p_max (the error is up to cond(A) times the residual). */
-#define TPJB__REYNOLDS_PCG_RTOL 1e-15
+/* Defaults of tpjb_reynolds_params (the macros name the defaults only;
+ * the code reads r->prm). */
+#define TPJB__REYNOLDS_PCG_RTOL_DEFAULT 1e-15
 /* and in every row |b_c - (A x)_c| <= PCG_ROW_RTOL (sum_t |A_ct| |x_t| +
  * |b_c|): the norm-wise test alone leaves the rows of a nearly closed film
  * (coefficients h^3 up to 1e8 below the largest) a relative error of
  * PCG_RTOL times that ratio (a two-groove bearing at e/C = 0.996 stalled
  * at an equilibrium residual of 2.65e-9). */
-#define TPJB__REYNOLDS_PCG_ROW_RTOL 1e-13
+#define TPJB__REYNOLDS_PCG_ROW_RTOL_DEFAULT 1e-13
 
 /* Cost of one PCG iteration in klu_solves (the solve plus a product with
  * A, two dot products and three vector updates; measured 1.3-1.4) for the
@@ -45,7 +47,7 @@
 /* Periodic seam: x-face nx must equal x-face 0; the caller computes both
  * (e.g. h at theta and theta + 2 pi), so equality is tested to this
  * relative tolerance, loose for round-off, tight for a layout error. */
-#define TPJB__REYNOLDS_SEAM_RTOL 1e-8
+#define TPJB__REYNOLDS_SEAM_RTOL_DEFAULT 1e-8
 
 /* Defaults of the multigrid path (tpjb_reynolds_bc: 0 selects them). */
 #define TPJB__REYNOLDS_MG_RTOL 1e-14
@@ -55,7 +57,7 @@
  * preceding iterations are remembered (as Zobrist hashes and sizes). */
 /* (R22) a pinned cell is released when the pressure it misses, -r_c/a_cc,
  * exceeds this fraction of the pad's pressure scale */
-#define TPJB__REYNOLDS_PIN_RELEASE 1e-3
+#define TPJB__REYNOLDS_PIN_RELEASE_DEFAULT 1e-3
 #define TPJB__REYNOLDS_CYCLE_MEMORY 8
 
 /* Multigrid path: the solutions of this many sensitivities after a solve
@@ -66,6 +68,7 @@
 struct tpjb_reynolds {
   tpjb_ctx *ctx;           /* allocator of every array below (borrowed) */
   tpjb_reynolds_grid grid; /* copy */
+  tpjb_reynolds_params prm; /* tolerances (tpjb_reynolds_set_params) */
   int n;                   /* cells nx nz */
   int nfx, nfz;            /* x-faces (nx+1) nz, z-faces nx (nz+1) */
   double dx, dz;           /* cell sizes, m */

@@ -166,7 +166,7 @@ static int jfo_check(const tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
   if (r->grid.periodic_x) {
     for (int j = 0; j < nz; j++) {
       const int f0 = (nx + 1) * j, f1 = f0 + nx;
-      const double tol = TPJB__REYNOLDS_SEAM_RTOL;
+      const double tol = r->prm.seam_rtol;
       if (fabs(r->kx[f1] - r->kx[f0]) > tol * fmax(r->kx[f0], r->kx[f1]) ||
           fabs(r->cx[f1] - r->cx[f0]) > tol * fmax(r->cx[f0], r->cx[f1]))
         return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
@@ -349,7 +349,7 @@ static int jfo_factor(tpjb_reynolds *r, tpjb_ctx *ctx) {
     ok = klu_refactor(r->Ap, r->Ai, J->Ax, J->symbolic, J->numeric,
                       &J->common) &&
          klu_rcond(J->symbolic, J->numeric, &J->common) &&
-         J->common.rcond >= TPJB__REYNOLDS_RCOND_MIN;
+         J->common.rcond >= r->prm.rcond_min;
     if (!ok) klu_free_numeric(&J->numeric, &J->common);
   }
   if (!ok) { /* first factorization (or a failed refactorization) */

@@ -58,7 +58,7 @@ static int rowwise_ok(const tpjb_reynolds *r, const double *b,
     double w = fabs(b[c]); /* A symmetric: row c is column c */
     for (int q = Ap[c]; q < Ap[c + 1]; q++)
       w += fabs(Ax[q]) * fabs(x[Ai[q]]);
-    if (fabs(res[c]) > TPJB__REYNOLDS_PCG_ROW_RTOL * w) return 0;
+    if (fabs(res[c]) > r->prm.pcg_row_rtol * w) return 0;
   }
   return 1;
 }
@@ -117,7 +117,7 @@ static int pcg_solve(tpjb_reynolds *r, const double *b, double *x, int kcap,
   double *res = r->rr, *z = r->zz, *d = r->dd, *q = r->qq;
   const int *Ap = r->Ap, *Ai = r->Ai;
   const double *Ax = r->Ax;
-  const double tol = TPJB__REYNOLDS_PCG_RTOL, an = r->anorm;
+  const double tol = r->prm.pcg_rtol, an = r->anorm;
   const double bn = tpjb__reynolds_norm_inf(b, n);
   double rn = residual_of(r, b, x, res);
   if (!(rn <= bn)) { /* the start is worse than x = 0 (or not finite) */
@@ -250,7 +250,7 @@ void tpjb__reynolds_mark_factored(tpjb_reynolds *r, const unsigned char *set) {
 int tpjb__reynolds_predict_sensitivity(const tpjb_reynolds *r,
                                const unsigned char *set) {
   return predict_applications(r->rho,
-                              TPJB__REYNOLDS_PCG_RTOL * (1.0 + r->sens_ratio),
+                              r->prm.pcg_rtol * (1.0 + r->sens_ratio),
                               set_distance(r, set));
 }
 
@@ -433,7 +433,7 @@ int tpjb__reynolds_direct_system(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
       const int d = r->sens_per_solve;
       const double an = r->anorm, bn = tpjb__reynolds_norm_inf(r->bw, n);
       const double rn = residual_of(r, r->bw, r->pw, r->rr);
-      const double need = TPJB__REYNOLDS_PCG_RTOL *
+      const double need = r->prm.pcg_rtol *
                           (an * tpjb__reynolds_norm_inf(r->pw, n) + bn) / fmax(rn, 1e-300);
       const int m = set_distance(r, r->cavw);
       const double ks = tpjb__reynolds_predict_sensitivity(r, r->cavw);

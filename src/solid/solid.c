@@ -45,6 +45,8 @@ void tpjb_solid_params_default(tpjb_solid_params *p) {
   p->h_conv = 50.0;
   p->reduction = TPJB_SOLID_FULL;
   p->n_modes = 16;
+  p->rcond_min = 1e-14;
+  p->ritz_drop_rtol = 1e-10;
 }
 
 void tpjb__solid_options_default(tpjb__solid_options *o) {

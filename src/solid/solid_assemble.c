@@ -300,7 +300,7 @@ int tpjb__solid_factorize(tpjb_solid *s, cholmod_sparse *A, cholmod_factor **L,
   s->st.factorizations++;
   s->st.flops_factors += s->cc.fl;
   *rcond = cholmod_rcond(*L, &s->cc);
-  if (s->cc.status == CHOLMOD_NOT_POSDEF || !(*rcond > 1e-14))
+  if (s->cc.status == CHOLMOD_NOT_POSDEF || !(*rcond > s->p.rcond_min))
     return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
                       "solid: the %s matrix is singular (rcond %.3g, pivot "
                       "column %d of %d): %s",

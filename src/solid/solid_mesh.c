@@ -117,6 +117,13 @@ int tpjb__solid_check_params(const tpjb_solid_params *p,
   if (p->reduction != TPJB_SOLID_FULL && p->reduction != TPJB_SOLID_MODAL)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "solid: unknown reduction %d",
                       (int)p->reduction);
+  if (!(p->rcond_min > 0.0 && p->rcond_min < 1.0))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "solid: rcond_min = %g not in (0, 1)", p->rcond_min);
+  if (!(p->ritz_drop_rtol > 0.0 && p->ritz_drop_rtol <= 1e-3))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "solid: ritz_drop_rtol = %g not in (0, 1e-3]",
+                      p->ritz_drop_rtol);
   if (p->reduction == TPJB_SOLID_MODAL && (p->n_modes < 1 || p->n_modes > 512))
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "solid: n_modes = %d not in [1, 512]", p->n_modes);

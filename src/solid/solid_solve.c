@@ -357,7 +357,7 @@ int tpjb__solid_build_basis(tpjb_solid *s, tpjb_ctx *ctx) {
       }
     double n1 = 0.0;
     for (int i = 0; i < nU; i++) n1 += v[i] * g[i];
-    if (!(n1 > 1e-10 * n0)) continue; /* dependent on the previous ones */
+    if (!(n1 > s->p.ritz_drop_rtol * n0)) continue; /* dependent on the previous ones */
     const double sc = 1.0 / sqrt(n1);
     for (int i = 0; i < nU; i++) {
       v[i] *= sc;

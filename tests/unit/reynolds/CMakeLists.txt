@@ -17,3 +17,6 @@ tpjb_test(test_reynolds_mg SOURCES test_reynolds_mg.c LABELS unit
 # mass-conserving cavitation (reynolds.md §7.5)
 tpjb_test(test_reynolds_jfo SOURCES test_reynolds_jfo.c LABELS unit verify
           DEPS tpjb_reynolds)
+# the solver's tolerances as parameters (docs/dev/code.md rule 11)
+tpjb_test(test_reynolds_params SOURCES test_reynolds_params.c LABELS unit
+          DEPS tpjb_reynolds)

@@ -9,3 +9,6 @@ tpjb_test(test_solid_pad SOURCES test_solid_pad.c LABELS verify
 # pad body on the pivot's contact springs (support CONTACT)
 tpjb_test(test_solid_support SOURCES test_solid_support.c LABELS unit verify
           DEPS tpjb_solid)
+# the solid's tolerances as parameters (docs/dev/code.md rule 11)
+tpjb_test(test_solid_params SOURCES test_solid_params.c LABELS unit
+          DEPS tpjb_solid)
