@@ -295,15 +295,6 @@ void tpjb_reynolds_predict(tpjb_reynolds *r, const double *p_pred,
   r->hinted = 1;
 }
 
-/* Zobrist key of a cell for the set hashes of the cycling guard (R21):
- * the hash of a set is the XOR of its cells' keys, updated per change. */
-static inline unsigned long long zkey(int c) {
-  unsigned long long z = ((unsigned long long)c + 1ull) * 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull; /* splitmix64 finalizer */
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
                         tpjb_ctx *ctx) {
   if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL solver");
@@ -350,7 +341,7 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
   unsigned long long hash = 0;
   int size = 0, nhist = 0, monotone = 0;
   for (int c = 0; c < n; c++)
-    if (r->cavw[c]) hash ^= zkey(c), size++;
+    if (r->cavw[c]) hash ^= tpjb__reynolds_set_key(c), size++;
   for (int it = 1; it <= bc->max_iter; it++) {
     if (path == TPJB_REYNOLDS_LINEAR_MULTIGRID) {
       tpjb__reynolds_assemble_rhs(r, r->cavw, p_cav, r->bw); /* (R10) */
@@ -406,30 +397,18 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
                        : r->pw[c] < p_cav;
       if (r->cavw[c] != was) {
         changes++;
-        hash ^= zkey(c);
+        hash ^= tpjb__reynolds_set_key(c);
         size += was ? -1 : 1;
       }
     }
-    if (changes > 0 && !monotone) {
-      int seen = 0;
-      const int m = nhist < TPJB__REYNOLDS_CYCLE_MEMORY
-                        ? nhist
-                        : TPJB__REYNOLDS_CYCLE_MEMORY;
-      for (int q = 0; q < m; q++)
-        seen |= r->hist_hash[q] == hash && r->hist_size[q] == size;
-      if (seen) {
-        /* (R21) the set recurs: from here on cells only enter; this
-         * update keeps the cells it released */
-        monotone = 1;
-        r->stats.cycles_detected++;
-        for (int c = 0; c < n; c++)
-          if (r->cavp[c] && !r->cavw[c]) {
-            r->cavw[c] = 1;
-            changes--;
-            hash ^= zkey(c);
-            size++;
-          }
-      }
+    if (changes > 0 && !monotone &&
+        tpjb__reynolds_cycle_guard(r->cavp, r->cavw, n, r->hist_hash,
+                                   r->hist_size, nhist, &hash, &size,
+                                   &changes)) {
+      /* (R21) the set recurs: from here on cells only enter; this update
+       * keeps the cells it released */
+      monotone = 1;
+      r->stats.cycles_detected++;
     }
     if (changes == 0) { /* converged: commit outputs */
       double res = 0.0, dual = 0.0, pin_dual = 0.0;

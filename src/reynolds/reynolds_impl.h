@@ -264,4 +264,37 @@ void tpjb__reynolds_mg_start(tpjb_reynolds *r, int hinted, double p_cav);
 int tpjb__reynolds_direct_system(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
                                  int it, int *reuse, tpjb_ctx *ctx);
 
+/* Zobrist key of a cell for the set hashes of the cycling guard (R21):
+ * the hash of a set is the XOR of its cells' keys, updated per change. */
+static inline unsigned long long tpjb__reynolds_set_key(int c) {
+  unsigned long long z = ((unsigned long long)c + 1ull) * 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull; /* splitmix64 finalizer */
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+/* The cycling guard of an active-set update (R21), for the Reynolds
+ * condition and JFO alike: when the updated set cur (hash *hash, size
+ * *size, *changes cells changed from prev) equals one of the last nhist
+ * sets of the history, the cells this update released from prev re-enter
+ * (hash, size and changes follow) and 1 is returned: from then on the
+ * caller lets cells only enter. 0: no recurrence, nothing changed. */
+static inline int tpjb__reynolds_cycle_guard(
+    const unsigned char *prev, unsigned char *cur, int n,
+    const unsigned long long *hist_hash, const int *hist_size, int nhist,
+    unsigned long long *hash, int *size, int *changes) {
+  int seen = 0;
+  const int m = nhist < TPJB__REYNOLDS_CYCLE_MEMORY ? nhist : TPJB__REYNOLDS_CYCLE_MEMORY;
+  for (int q = 0; q < m; q++) seen |= hist_hash[q] == *hash && hist_size[q] == *size;
+  if (!seen) return 0;
+  for (int c = 0; c < n; c++)
+    if (prev[c] && !cur[c]) {
+      cur[c] = 1;
+      (*changes)--;
+      *hash ^= tpjb__reynolds_set_key(c);
+      (*size)++;
+    }
+  return 1;
+}
+
 #endif

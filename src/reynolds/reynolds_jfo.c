@@ -388,13 +388,6 @@ static int jfo_step(tpjb_reynolds *r, const unsigned char *cav, double *p,
   return TPJB_SUCCESS;
 }
 
-static inline unsigned long long jkey(int c) {
-  unsigned long long z = (unsigned long long)c + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
                             const tpjb_reynolds_jfo_params *jp_in,
                             tpjb_ctx *ctx) {
@@ -429,7 +422,7 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
   unsigned long long hash = 0;
   int size = 0, nhist = 0, monotone = 0, changes = 0;
   for (int c = 0; c < n; c++)
-    if (J->cav[c]) hash ^= jkey(c), size++;
+    if (J->cav[c]) hash ^= tpjb__reynolds_set_key(c), size++;
   for (int it = 1; it <= bc->max_iter; it++) {
     /* the iterate of the set: p_cav on cavitated cells, theta 1 on free
      * ones; the residual is affine in the unknowns of a set, so one Newton
@@ -469,28 +462,16 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
                       : J->p[c] < p_cav;
       if (J->cav[c] != was) {
         changes++;
-        hash ^= jkey(c);
+        hash ^= tpjb__reynolds_set_key(c);
         size += was ? -1 : 1;
       }
     }
-    if (changes > 0 && !monotone) { /* cycling guard, as (R21) */
-      int seen = 0;
-      const int m = nhist < TPJB__REYNOLDS_CYCLE_MEMORY
-                        ? nhist
-                        : TPJB__REYNOLDS_CYCLE_MEMORY;
-      for (int q = 0; q < m; q++)
-        seen |= J->hist_hash[q] == hash && J->hist_size[q] == size;
-      if (seen) {
-        monotone = 1;
-        r->stats.cycles_detected++;
-        for (int c = 0; c < n; c++)
-          if (J->prev[c] && !J->cav[c]) {
-            J->cav[c] = 1;
-            changes--;
-            hash ^= jkey(c);
-            size++;
-          }
-      }
+    if (changes > 0 && !monotone &&
+        tpjb__reynolds_cycle_guard(J->prev, J->cav, n, J->hist_hash,
+                                   J->hist_size, nhist, &hash, &size,
+                                   &changes)) {
+      monotone = 1; /* the set recurs (R21): cells only enter from here */
+      r->stats.cycles_detected++;
     }
     if (changes == 0) {
       double res = 0.0, viol = 0.0, pin_miss = 0.0;
