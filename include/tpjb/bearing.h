@@ -147,6 +147,54 @@ typedef struct {
 
 void tpjb_newton_params_default(tpjb_newton_params *p);
 
+/* Tolerances and limits of the robust path, the per-pad solves, the load
+ * continuation, the capacity and cone tests and the polar search of the
+ * static equilibrium (docs/theory/equilibrium.md E2-E4, E6; case keys
+ * solver.robust.*, defaults in docs/user/input.md). */
+typedef struct {
+  double pressure_tol;  /* a free tilting pad carries pressure when its
+                           largest pressure exceeds the edge pressure by
+                           this fraction of it, 1e-9 */
+  int pivot_start_iters; /* Newton iterations of the flexible-pivot start
+                           (E2), 40 */
+  double pivot_start_tol; /* ... to a force balance of this fraction of
+                           the load, 1e-9 */
+  double s_probe;       /* lift-off probe: fraction of a pad's tilt range
+                           above its lift-off tilt where its tendency to
+                           carry load is judged (E3, E4), 1e-4 */
+  double pad_tol;       /* the per-pad solves converge to pad_tol times
+                           solver.tol (moment, pivot, pitch), 0.1 */
+  double pad_accept;    /* a collapsed tilt bracket is accepted with the
+                           moment within pad_accept times that, 1e3 */
+  int tilt_max_iter;    /* iterations of one tilt solve, 80 */
+  int pad_max_iter;     /* pivot deflection and pitch iterations, 60 */
+  int max_backtrack;    /* line-search halvings of the journal iteration
+                           (at most solver.max_backtrack), 12 */
+  double polish_residual; /* a robust end state is polished by the coupled
+                           iteration when its residual is at most this,
+                           1e-6 */
+  double capacity_hmin; /* capacity test (E6) when h_min is below this
+                           fraction of the clearance, 0.1 */
+  int capacity_probes;  /* its steps towards the closed film, 12 */
+  double cont_start;    /* load continuation (E4): first load factor,
+                           0.03125 */
+  int cont_solves;      /* ... at most this many solves, 40 */
+  double cont_min_factor; /* ... stopping when the factor falls below
+                           this, 1.01 */
+  double cone_angle_eps; /* angles (rad) closer than this are one direction
+                           in the cone test (E6), 1e-9 */
+  int polar_nphi;       /* polar search (E6): attitudes of a rung's scan,
+                           72 */
+  double polar_dmax;    /* largest reach, in clearances, where the film
+                           does not close, 64 */
+  int polar_bisect;     /* bisections in s of a bracket, 14 */
+  int polar_rf_iters;   /* regula falsi iterations of an attitude, 100 */
+  int polar_fold_extend; /* times a fold's bracket is moved past a rung
+                           that missed it, 8 */
+} tpjb_robust_params;
+
+void tpjb_robust_params_default(tpjb_robust_params *p);
+
 /* Solver controls: the equilibrium's tolerances and limits (flat fields
  * and the Newton sub-struct) and the THD outer iteration's; each further
  * solver adds its own sub-struct here (documented defaults in
@@ -166,6 +214,7 @@ typedef struct {
   double thd_relax;     /* under-relaxation of T, (0, 1], 1 */
   tpjb_thermal_params thermal; /* the outer iteration's limits */
   tpjb_newton_params newton; /* the mechanical Newton iteration */
+  tpjb_robust_params robust; /* the robust path and its searches */
 } tpjb_solver_params;
 
 /* TEHD (overview.md §6-§7, docs/theory/tehd.md): the pads' 3D finite-element

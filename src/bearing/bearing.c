@@ -121,8 +121,8 @@ void tpjb__eq_sync_system(tpjb_bearing *B, const tpjb_pad_conditions *cond) {
  * = W, solved for e by Newton (a few iterations; a direction without
  * stiffness, the two-pad bearing's horizontal, is regularized). Only when
  * every pad is a tilting pad on a flexible pivot; returns 0 with e and u
- * set, or -1 (no start: the caller keeps the plain one). */
-#define PIVOT_START_ITERS 40
+ * set, or -1 (no start: the caller keeps the plain one). Iterations and
+ * tolerance: solver.robust.pivot_start_iters, pivot_start_tol. */
 static int pivot_start(const tpjb_bearing *B, double e[2],
                        double u[TPJB_MAX_PADS]) {
   const tpjb_case *c = &B->c;
@@ -142,7 +142,8 @@ static int pivot_start(const tpjb_bearing *B, double e[2],
   if (!(Wn > 0.0) || !(k0 > 0.0)) return -1;
   e[0] = W[0] / k0;
   e[1] = W[1] / k0;
-  for (int it = 0; it < PIVOT_START_ITERS; it++) {
+  const tpjb_robust_params *rp = &c->solver.robust;
+  for (int it = 0; it < rp->pivot_start_iters; it++) {
     double F[2] = {-W[0], -W[1]}, J[2][2] = {{0, 0}, {0, 0}};
     for (int i = 0; i < B->n_pads; i++) {
       const double ui = e[0] * n[i][0] + e[1] * n[i][1];
@@ -154,7 +155,7 @@ static int pivot_start(const tpjb_bearing *B, double e[2],
         for (int b = 0; b < 2; b++) J[a][b] += k * n[i][a] * n[i][b];
       }
     }
-    if (hypot(F[0], F[1]) <= 1e-9 * Wn) {
+    if (hypot(F[0], F[1]) <= rp->pivot_start_tol * Wn) {
       for (int i = 0; i < B->n_pads; i++)
         u[i] = fmax(0.0, e[0] * n[i][0] + e[1] * n[i][1]);
       return 0;

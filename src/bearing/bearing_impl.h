@@ -21,6 +21,8 @@ int tpjb__bearing_solve_mech(tpjb_bearing *b, tpjb_ctx *ctx,
  * stall_iters is at most TPJB__NEWTON_MAX_STALL (the residual history) */
 #define TPJB__NEWTON_MAX_STALL 63
 int tpjb__newton_params_check(const tpjb_newton_params *p, tpjb_ctx *ctx);
+/* robust_params.c: check of solver.robust (TPJB_ERR_INPUT naming the key) */
+int tpjb__robust_params_check(const tpjb_robust_params *p, tpjb_ctx *ctx);
 
 /* The bearing's own pad i (mutable: for the bearing module's files). */
 tpjb_pad *tpjb__bearing_pad(tpjb_bearing *b, int i);

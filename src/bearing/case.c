@@ -92,6 +92,7 @@ void tpjb_case_default(tpjb_case *c) {
   c->solver.thd_relax = 1.0;
   tpjb_thermal_params_default(&c->solver.thermal);
   tpjb_newton_params_default(&c->solver.newton);
+  tpjb_robust_params_default(&c->solver.robust);
   tpjb_tehd_params *t = &c->tehd;
   tpjb_material_preset("steel", &t->pad);
   t->babbitt_thickness = 0.0;
@@ -643,7 +644,9 @@ static int check_solver(const tpjb_case *c, tpjb_ctx *ctx) {
                       s->max_backtrack);
   int st = tpjb_thermal_params_check(&s->thermal, ctx);
   if (st) return st;
-  return tpjb__newton_params_check(&s->newton, ctx);
+  st = tpjb__newton_params_check(&s->newton, ctx);
+  if (st) return st;
+  return tpjb__robust_params_check(&s->robust, ctx);
 }
 
 int tpjb_case_check(const tpjb_case *c, tpjb_ctx *ctx) {

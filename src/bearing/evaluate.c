@@ -98,7 +98,8 @@ int tpjb__eq_evaluate_pad(tpjb_bearing *B, int i, const tpjb_pad_conditions *con
   if (st < 0) return st;
   B->evaluated[i] = 1;
   double pg = pp->p_lead > pp->p_trail ? pp->p_lead : pp->p_trail;
-  return free_pad && !(B->ev[i].p_max > pg + 1e-9 * fabs(pg) + 1e-300);
+  return free_pad && !(B->ev[i].p_max > pg + B->c.solver.robust.pressure_tol * fabs(pg) +
+                             1e-300);
 }
 
 unsigned tpjb__eq_journal_mask(const tpjb_bearing *B) {
@@ -128,7 +129,7 @@ int tpjb__eq_evaluate(tpjb_bearing *B, double *r, double *J) {
     B->evaluated[i] = 1;
     double pg = pp->p_lead > pp->p_trail ? pp->p_lead : pp->p_trail;
     if (pp->tilt_free && !B->frozen[i] &&
-        !(B->ev[i].p_max > pg + 1e-9 * fabs(pg) + 1e-300))
+        !(B->ev[i].p_max > pg + c->solver.robust.pressure_tol * fabs(pg) + 1e-300))
       lost = 1;
   }
   const int nv = B->nv;

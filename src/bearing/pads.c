@@ -9,8 +9,8 @@
 #include "equilibrium_impl.h"
 
 /* Lift-off probe: the fraction of its tilt range above the lift-off tilt at
- * which a pad's tendency to carry load is judged. */
-#define S_PROBE 1e-4
+ * which a pad's tendency to carry load is judged (solver.robust.s_probe). */
+#define S_PROBE (B->c.solver.robust.s_probe)
 
 /* The tilt range of a pad as an interval of s in (0, 1): tilt = base +
  * s width, base the lift-off tilt (family) or the leading-side closure,
@@ -93,13 +93,14 @@ static int set_unloaded(tpjb_bearing *B, int i, const tpjb_pad_conditions *cond,
  * Returns 0 (loaded), 2 (unloaded) or < 0. */
 static int tilt_solve(tpjb_bearing *B, int i, const tpjb_pad_conditions *cond,
                       unsigned mask, int scan, long *evals) {
-  static const double ladder[] = {0.9, 0.7,  0.5,  0.35, 0.2,
-                                  0.1, 0.04, 0.01, 2e-3, S_PROBE};
+  const double ladder[] = {0.9, 0.7,  0.5,  0.35, 0.2,
+                           0.1, 0.04, 0.01, 2e-3, S_PROBE};
   const int n_ladder = (int)(sizeof ladder / sizeof *ladder);
   const tpjb_case *c = &B->c;
   const tpjb_pad_params *pp = &c->bearing.pads[i];
+  const tpjb_robust_params *rp = &c->solver.robust;
   const double tolM =
-      0.1 * c->solver.tol * B->force_scale * c->bearing.R * pp->arc;
+      rp->pad_tol * c->solver.tol * B->force_scale * c->bearing.R * pp->arc;
   const int was_frozen = B->frozen[i];
   B->frozen[i] = 0;
   tilt_frame fr;
@@ -123,7 +124,7 @@ static int tilt_solve(tpjb_bearing *B, int i, const tpjb_pad_conditions *cond,
       if (st == 1) need_scan = 1;
     }
   }
-  for (int it = 0; it < 80; it++) {
+  for (int it = 0; it < rp->tilt_max_iter; it++) {
     if (need_scan) {
       need_scan = 0;
       scanned = 1;
@@ -149,7 +150,7 @@ static int tilt_solve(tpjb_bearing *B, int i, const tpjb_pad_conditions *cond,
     double sn = df < 0.0 ? s - f / df : NAN;
     if (have_a) {
       if (!(b - a > 1e-15)) {
-        if (st == 0 && fabs(M) <= 1e3 * tolM) return 0;
+        if (st == 0 && fabs(M) <= rp->pad_accept * tolM) return 0;
         break;
       }
       if (!(sn > a && sn < b)) sn = 0.5 * (a + b);
@@ -196,7 +197,8 @@ static int pad_solve(tpjb_bearing *B, int i, const tpjb_pad_conditions *cond,
   const int flex = tpjb_pivot_is_flexible(&pp->pivot);
   int st = tilt_solve(B, i, cond, mask, scan, evals);
   if (!flex && !pp->pitch_free) return st;
-  const double Fs = B->force_scale, tol = 0.1 * c->solver.tol;
+  const double Fs = B->force_scale,
+               tol = c->solver.robust.pad_tol * c->solver.tol;
   const double u0 = flex ? tpjb_pivot_deflection(&pp->pivot, 0.0) : 0.0;
   int ny = 0, yk[2], yq[2];
   double ys[2], rs[2];
@@ -208,7 +210,7 @@ static int pad_solve(tpjb_bearing *B, int i, const tpjb_pad_conditions *cond,
     rs[ny] = Fs * 0.5 * c->bearing.L; ny++;
   }
   double ulo = -INFINITY, uhi = INFINITY, rn = INFINITY;
-  for (int it = 0; it < 60; it++) {
+  for (int it = 0; it < c->solver.robust.pad_max_iter; it++) {
     if (st < 0) return st;
     const tpjb_pad_eval *ev = &B->ev[i];
     const int unl = st == 2;

@@ -20,16 +20,18 @@
  * a fold pair across it, brackets the equilibrium, bisected in s, and the
  * coupled iteration finishes from there. Pads are evaluated by the line
  * search's evaluation (pads_solve), no allocation. */
-#define POLAR_NPHI 72
+/* the limits are fields of solver.robust (tpjb_robust_params); the ladder
+ * (POLAR_LOW, POLAR_TOP) and the root count size arrays and stay fixed */
+#define POLAR_NPHI (B->c.solver.robust.polar_nphi)
 #define POLAR_TOP 20
 #define POLAR_LOW 8
 #define POLAR_LEVELS (POLAR_LOW + POLAR_TOP)
 #define POLAR_MAXROOTS 16
-#define POLAR_DMAX 64.0
-#define POLAR_BISECT 14
-#define POLAR_RF_ITERS 100
+#define POLAR_DMAX (B->c.solver.robust.polar_dmax)
+#define POLAR_BISECT (B->c.solver.robust.polar_bisect)
+#define POLAR_RF_ITERS (B->c.solver.robust.polar_rf_iters)
 #define POLAR_MAXLEVELS (POLAR_LEVELS + 16)
-#define POLAR_FOLD_EXTEND 8
+#define POLAR_FOLD_EXTEND (B->c.solver.robust.polar_fold_extend)
 
 static double polar_level(int k) {
   return k < POLAR_LOW ? ldexp(1.0, k - POLAR_LOW) /* 1/256 ... 1/2 */

@@ -11,7 +11,7 @@
 
 /* The robust path's end state is polished by the coupled iteration (which
  * must then reach tol) when its residual is at most this (E4). */
-#define POLISH_RESIDUAL 1e-6
+#define POLISH_RESIDUAL (B->c.solver.robust.polish_residual)
 
 /* ---- the robust path (docs/theory/equilibrium.md E4) ------------------- */
 
@@ -171,7 +171,8 @@ int tpjb__eq_robust_solve(tpjb_bearing *B, tpjb_ctx *ctx, double *hist,
     memcpy(B->save_q, B->pad_q, sizeof B->save_q);
     memcpy(B->save_frozen, B->frozen, sizeof B->save_frozen);
     int accepted = 0;
-    const int max_bt = sp->max_backtrack < 12 ? sp->max_backtrack : 12;
+    const int max_bt = sp->max_backtrack < sp->robust.max_backtrack
+                           ? sp->max_backtrack : sp->robust.max_backtrack;
     for (int bt = 0; bt <= max_bt && !accepted; bt++, alpha *= 0.5) {
       double d[2] = {alpha * de[0] * Cb, alpha * de[1] * Cb};
       for (int k = 0; k < 2; k++) B->journal[k] = B->save_journal[k] + d[k];
@@ -247,8 +248,8 @@ int tpjb__eq_robust_solve(tpjb_bearing *B, tpjb_ctx *ctx, double *hist,
  * it grows with the mesh). Rigid pivots and fixed pads only (flexible
  * pivots retreat). Restores the state; returns TPJB_ERR_NO_SOLUTION with
  * the reason, or 0. */
-#define CAPACITY_HMIN_FRACTION 0.1
-#define CAPACITY_PROBES 12
+#define CAPACITY_HMIN_FRACTION (B->c.solver.robust.capacity_hmin)
+#define CAPACITY_PROBES (B->c.solver.robust.capacity_probes)
 int tpjb__eq_beyond_capacity(tpjb_bearing *B, tpjb_ctx *ctx, long *evals) {
   const tpjb_case *c = &B->c;
   const double *W = c->operating.load;
@@ -325,9 +326,9 @@ int tpjb__eq_beyond_capacity(tpjb_bearing *B, tpjb_ctx *ctx, long *evals) {
  * solves; the factor stops below CONT_MIN_FACTOR. Returns 0 with the state
  * at the full load, else the last failure (state at the last equilibrium;
  * message recorded). */
-#define CONT_START 0.03125
-#define CONT_SOLVES 40
-#define CONT_MIN_FACTOR 1.01
+#define CONT_START (B->c.solver.robust.cont_start)
+#define CONT_SOLVES (B->c.solver.robust.cont_solves)
+#define CONT_MIN_FACTOR (B->c.solver.robust.cont_min_factor)
 int tpjb__eq_load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
                              double *rnorm, long *evals) {
   tpjb_operating *op = &B->c.operating;
@@ -419,7 +420,7 @@ int tpjb__eq_load_continuation(tpjb_bearing *B, tpjb_ctx *ctx, int *iters,
 /* ---- loads the bearing can carry (docs/theory/equilibrium.md E6) ------- */
 
 /* Angles (rad) closer than this are the same direction. */
-#define CONE_ANGLE_EPS 1e-9
+#define CONE_ANGLE_EPS (B->c.solver.robust.cone_angle_eps)
 
 static double wrap_2pi(double a) {
   a = fmod(a, 2.0 * TPJB_PI);
@@ -450,7 +451,7 @@ int tpjb__eq_load_in_cone(const tpjb_bearing *B, tpjb_ctx *ctx) {
   if (c->model.p_cav < 0.0 || c->model.p_ambient < 0.0 || c->bearing.periodic)
     return 0; /* a film that can pull, or a full ring: any direction */
   const int dir = c->operating.direction;
-  double lo[2 * TPJB_MAX_PADS], hi[2 * TPJB_MAX_PADS];
+  double lo[2 * TPJB_MAX_PADS] = {0.0}, hi[2 * TPJB_MAX_PADS] = {0.0};
   int n = 0, n_tilt = 0, n_fixed = 0;
   double slack = sqrt(2.0);
   for (int i = 0; i < B->n_pads; i++) {

@@ -1,7 +1,8 @@
 /* tpjb input: the solver: section, the tolerances and limits of the
  * solvers (tpjb_solver_params, bearing.h; docs/user/input.md "Solver"):
  * the equilibrium's flat keys, solver.newton (the mechanical Newton
- * iteration, docs/theory/equilibrium.md E2) and solver.thermal (the
+ * iteration, docs/theory/equilibrium.md E2), solver.robust (the robust
+ * path and its searches, E2-E4, E6) and solver.thermal (the
  * THD/TEHD outer iteration, docs/theory/thd.md §4). Each solver's keys are
  * one table; cross-field rules are the parameter struct's own check. */
 #include <stddef.h>
@@ -21,6 +22,35 @@ static const key newton_keys[] = {
     NWT("armijo", armijo, 0, 1, HI_OPEN)};
 #undef NWT
 static const section newton_section = SECTION(newton_keys, 0, NULL);
+
+#define RBN(name, field, lo, hi, fl)                                           \
+  NUM(name, tpjb_robust_params, field, TPJB_QTY_NONE, lo, hi, fl)
+#define RBI(name, field, lo, hi) INT(name, tpjb_robust_params, field, lo, hi, 0)
+static const key robust_keys[] = {
+    RBN("pressure_tol", pressure_tol, 0, 1, HI_OPEN),
+    RBI("pivot_start_iters", pivot_start_iters, 1, 1000),
+    RBN("pivot_start_tol", pivot_start_tol, 0, 1, LO_OPEN | HI_OPEN),
+    RBN("s_probe", s_probe, 0, 0.5, LO_OPEN | HI_OPEN),
+    RBN("pad_tol", pad_tol, 0, 1, LO_OPEN),
+    RBN("pad_accept", pad_accept, 1, 1e12, 0),
+    RBI("tilt_max_iter", tilt_max_iter, 1, 100000),
+    RBI("pad_max_iter", pad_max_iter, 1, 100000),
+    RBI("max_backtrack", max_backtrack, 0, 100),
+    RBN("polish_residual", polish_residual, 0, 1, HI_OPEN),
+    RBN("capacity_hmin", capacity_hmin, 0, 1, 0),
+    RBI("capacity_probes", capacity_probes, 1, 52),
+    RBN("cont_start", cont_start, 0, 1, LO_OPEN),
+    RBI("cont_solves", cont_solves, 1, 100000),
+    RBN("cont_min_factor", cont_min_factor, 1, 2, LO_OPEN | HI_OPEN),
+    RBN("cone_angle_eps", cone_angle_eps, 0, 0.1, 0),
+    RBI("polar_nphi", polar_nphi, 4, 100000),
+    RBN("polar_dmax", polar_dmax, 0, 1e6, LO_OPEN),
+    RBI("polar_bisect", polar_bisect, 0, 60),
+    RBI("polar_rf_iters", polar_rf_iters, 1, 100000),
+    RBI("polar_fold_extend", polar_fold_extend, 0, 64)};
+#undef RBN
+#undef RBI
+static const section robust_section = SECTION(robust_keys, 0, NULL);
 
 #define THM(name, field, lo, hi, fl)                                           \
   NUM(name, tpjb_thermal_params, field, TPJB_QTY_NONE, lo, hi, fl)
@@ -59,5 +89,7 @@ static const key solver_keys[] = {
     {"newton", tpjb__read_map, offsetof(case_in, c.solver.newton), 0,
      TPJB_QTY_NONE, 0, 0, &newton_section},
     {"thermal", tpjb__read_map, offsetof(case_in, c.solver.thermal), 0,
-     TPJB_QTY_NONE, 0, 0, &thermal_section}};
+     TPJB_QTY_NONE, 0, 0, &thermal_section},
+    {"robust", tpjb__read_map, offsetof(case_in, c.solver.robust), 0,
+     TPJB_QTY_NONE, 0, 0, &robust_section}};
 const section tpjb__solver_section = SECTION(solver_keys, 0, NULL);
