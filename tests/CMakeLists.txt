@@ -31,6 +31,12 @@ add_test(NAME cli_rotor COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_rotor_
 set_tests_properties(cli_rotor PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_standalone COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_docs.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_standalone PROPERTIES LABELS unit)
+# no two library files call each other (docs/dev/code.md): nm on the
+# objects of this build, known cycles in tests/tools/file_cycles.allow
+add_test(NAME file_cycles COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/file_cycles.py
+         ${PROJECT_BINARY_DIR} --quiet --allow ${PROJECT_SOURCE_DIR}/tests/tools/file_cycles.allow)
+add_test(NAME file_cycles_selftest COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/file_cycles.py --self-test)
+set_tests_properties(file_cycles file_cycles_selftest PROPERTIES LABELS unit)
 # issue 17: the Python module (run, coefficients, rotor against the CLI's
 # --json; errors; ROSS arrays) and tpjb coeffs --export
 if(TPJB_PYTHON)
