@@ -10,19 +10,6 @@
 
 #define K2C(T) ((T)-273.15)
 
-void tpjb_limits_default(tpjb_limits *l) {
-  l->roughness = 0.25e-6;         /* paper 001, Table 2 */
-  l->film_parameter_min = 3.0;    /* Stribeck: full film above lambda 3 */
-  l->p_max = 7e6;                 /* babbitt peak film pressure */
-  l->T_max = 273.15 + 130.0;      /* babbitt temperature */
-  l->T_decomposition = 273.15 + 300.0; /* mineral oil cracking */
-  l->specific_load_max = 3.5e6;   /* W / (L D) */
-  l->LD_min = 0.25;
-  l->LD_max = 1.5;
-  l->clearance_ratio_min = 0.5e-3;
-  l->clearance_ratio_max = 3e-3;
-}
-
 void tpjb_warnings_init(tpjb_warnings *w) { memset(w, 0, sizeof *w); }
 
 int tpjb_warnings_add(tpjb_warnings *w, const char *code, int pad, int fatal,

@@ -160,18 +160,6 @@ int tpjb_rotor_eigenvalues(int n, const double *M, const double *D,
   return st;
 }
 
-/* Optimal LAPACK workspace of pencil_eigenvalues for m DOFs. */
-int tpjb__eig_lwork(int m) {
-  const int n2 = 2 * m > 1 ? 2 * m : 2;
-  double q1 = 0.0, q2 = 0.0, a = 0.0, b = 0.0, w[4];
-  LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, &a, n2, w, w, NULL, 1,
-                     NULL, 1, &q1, -1);
-  LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, &a, n2, &b, n2, w, w, w,
-                     NULL, 1, NULL, 1, &q2, -1);
-  double q = fmax(fmax(q1, q2), 8.0 * n2 + 16.0);
-  return (int)q;
-}
-
 /* ---- the rotor's pencil on its free DOFs ---------------------------------- */
 
 /* Free-DOF blocks of M, Kt, Dt (contiguous m x m) with the supports at

@@ -1,11 +1,26 @@
 /* tpjb rotor: description, mesh, DOF map and the constant matrices.
  * docs/theory/rotor.md R1-R12. */
+#include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "rotor_impl.h"
+
+/* Optimal LAPACK workspace of eigen.c's pencil_eigenvalues for m DOFs
+ * (here, below eigen.c, which calls it too: the rotor sizes the workspace
+ * at create). */
+int tpjb__eig_lwork(int m) {
+  const int n2 = 2 * m > 1 ? 2 * m : 2;
+  double q1 = 0.0, q2 = 0.0, a = 0.0, b = 0.0, w[4];
+  LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, &a, n2, w, w, NULL, 1,
+                     NULL, 1, &q1, -1);
+  LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, &a, n2, &b, n2, w, w, w,
+                     NULL, 1, NULL, 1, &q2, -1);
+  double q = fmax(fmax(q1, q2), 8.0 * n2 + 16.0);
+  return (int)q;
+}
 
 void tpjb_rotor_params_default(tpjb_rotor_params *p) {
   if (!p) return;

@@ -70,6 +70,10 @@ int tpjb__rotor_support_impedance(tpjb_rotor *r, int s, double Omega,
                                   double complex Z[2][2], tpjb_ctx *ctx);
 /* Add a 2 x 2 block between the journal and pedestal (or ground) of
  * support s into an n x n matrix A (real or complex versions). */
+/* support.c: a table support's K, C at speed (linear, held constant
+ * outside the table; R14). */
+void tpjb__rotor_table_at(const tpjb_rotor_support *sp, double speed,
+                          double K[2][2], double C[2][2]);
 void tpjb__rotor_add_support_real(const tpjb_rotor *r, int s, double *A,
                                   double B[2][2]);
 void tpjb__rotor_add_support_complex(const tpjb_rotor *r, int s,

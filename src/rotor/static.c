@@ -261,3 +261,29 @@ int tpjb_rotor_static(tpjb_rotor *r, tpjb_rotor_static_result *out, double *u,
 const tpjb_rotor_static_result *tpjb_rotor_static_last(const tpjb_rotor *r) {
   return r && r->have_static ? &r->st : NULL;
 }
+
+/* The operating speed: tabulated supports interpolated, the static
+ * solution updated (with the bearings re-solved). */
+int tpjb_rotor_set_speed(tpjb_rotor *r, double speed, tpjb_ctx *ctx) {
+  if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotor: NULL rotor");
+  if (!(isfinite(speed) && speed >= 0.0))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "rotor: speed must be >= 0 rad/s, got %g rad/s", speed);
+  int has_bearing = 0;
+  for (int s = 0; s < r->p->n_supports; s++)
+    has_bearing |= r->p->supports[s].kind == TPJB_SUPPORT_BEARING;
+  if (has_bearing && !(speed > 0.0))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "rotor: a speed > 0 is needed with tpjb bearings (a "
+                      "hydrodynamic film carries no load at rest)");
+  r->speed = speed;
+  r->have_speed = 1;
+  for (int s = 0; s < r->p->n_supports; s++) {
+    const tpjb_rotor_support *sp = &r->p->supports[s];
+    if (sp->kind == TPJB_SUPPORT_TABLE) {
+      tpjb__rotor_table_at(sp, speed, r->sup[s].K, r->sup[s].C);
+      memcpy(r->sup[s].K0, r->sup[s].K, sizeof r->sup[s].K0);
+    }
+  }
+  return tpjb__rotor_static_solve(r, 1, ctx);
+}

@@ -28,8 +28,8 @@ void tpjb__rotor_supports_free(tpjb_rotor *r) {
 }
 
 /* Linear interpolation in a table, held constant outside (R14). */
-static void table_at(const tpjb_rotor_support *sp, double speed,
-                     double K[2][2], double C[2][2]) {
+void tpjb__rotor_table_at(const tpjb_rotor_support *sp, double speed,
+                          double K[2][2], double C[2][2]) {
   int n = sp->n_table, k = 0;
   double t = 0.0;
   if (n == 1 || speed <= sp->table_speed[0]) {
@@ -67,7 +67,7 @@ int tpjb__rotor_support_impedance(tpjb_rotor *r, int s, double Omega,
     memcpy(K, sp->K, sizeof K);
     memcpy(C, sp->C, sizeof C);
   } else if (sp->kind == TPJB_SUPPORT_TABLE) {
-    table_at(sp, r->speed, K, C);
+    tpjb__rotor_table_at(sp, r->speed, K, C);
   }
   for (int a = 0; a < 2; a++)
     for (int b = 0; b < 2; b++) Z[a][b] = K[a][b] + I * Omega * C[a][b];
@@ -87,7 +87,7 @@ int tpjb_rotor_support_coefficients(tpjb_rotor *r, int s, double Omega,
     return TPJB_SUCCESS;
   }
   if (sp->kind == TPJB_SUPPORT_TABLE) {
-    table_at(sp, r->speed, K, C);
+    tpjb__rotor_table_at(sp, r->speed, K, C);
     return TPJB_SUCCESS;
   }
   if (sp->kind == TPJB_SUPPORT_RIGID) {
@@ -149,26 +149,3 @@ const tpjb_dyncoef_full *tpjb_rotor_bearing_full(const tpjb_rotor *r, int s) {
   return r->sup[s].have_full ? r->sup[s].full : NULL;
 }
 
-int tpjb_rotor_set_speed(tpjb_rotor *r, double speed, tpjb_ctx *ctx) {
-  if (!r) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotor: NULL rotor");
-  if (!(isfinite(speed) && speed >= 0.0))
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                      "rotor: speed must be >= 0 rad/s, got %g rad/s", speed);
-  int has_bearing = 0;
-  for (int s = 0; s < r->p->n_supports; s++)
-    has_bearing |= r->p->supports[s].kind == TPJB_SUPPORT_BEARING;
-  if (has_bearing && !(speed > 0.0))
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                      "rotor: a speed > 0 is needed with tpjb bearings (a "
-                      "hydrodynamic film carries no load at rest)");
-  r->speed = speed;
-  r->have_speed = 1;
-  for (int s = 0; s < r->p->n_supports; s++) {
-    const tpjb_rotor_support *sp = &r->p->supports[s];
-    if (sp->kind == TPJB_SUPPORT_TABLE) {
-      table_at(sp, speed, r->sup[s].K, r->sup[s].C);
-      memcpy(r->sup[s].K0, r->sup[s].K, sizeof r->sup[s].K0);
-    }
-  }
-  return tpjb__rotor_static_solve(r, 1, ctx);
-}
