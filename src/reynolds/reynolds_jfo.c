@@ -129,30 +129,20 @@ static int jfo_check(const tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "reynolds (jfo): theta_lead = %g must be in [0, 1]",
                       jp->theta_lead);
+  /* the Reynolds solver's checks (k > 0, cx and s finite, the periodic
+   * seam), then JFO's own: cx > 0 and the theta sources finite */
+  int cst = tpjb__reynolds_check_coefficients(r, ctx);
+  if (cst) return cst;
   for (int j = 0; j < nz; j++)
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
-      if (!(r->kx[f] > 0.0) || !isfinite(r->kx[f]))
-        return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
-                          "reynolds (jfo): kx = %g m s on x-face (i, j) = "
-                          "(%d, %d) is not positive and finite",
-                          r->kx[f], i, j);
-      if (!(r->cx[f] > 0.0) || !isfinite(r->cx[f]))
+      if (!(r->cx[f] > 0.0))
         return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                           "reynolds (jfo): cx = %g kg/(m s) on x-face (i, j) "
                           "= (%d, %d) must be positive and finite (the "
                           "Couette flux is upwinded along +x: a moving "
                           "journal is needed)",
                           r->cx[f], i, j);
-    }
-  for (int j = r->symmetric_z0 ? 1 : 0; j <= nz; j++)
-    for (int i = 0; i < nx; i++) {
-      const int f = i + nx * j;
-      if (!(r->kz[f] > 0.0) || !isfinite(r->kz[f]))
-        return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
-                          "reynolds (jfo): kz = %g m s on z-face (i, j) = "
-                          "(%d, %d) is not positive and finite",
-                          r->kz[f], i, j);
     }
   for (int c = 0; c < n; c++) {
     const double a = r->s[c] + (jp->s_theta ? jp->s_theta[c] : 0.0);
@@ -164,16 +154,6 @@ static int jfo_check(const tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
                         c % nx, c / nx);
   }
   if (r->grid.periodic_x) {
-    for (int j = 0; j < nz; j++) {
-      const int f0 = (nx + 1) * j, f1 = f0 + nx;
-      const double tol = r->prm.seam_rtol;
-      if (fabs(r->kx[f1] - r->kx[f0]) > tol * fmax(r->kx[f0], r->kx[f1]) ||
-          fabs(r->cx[f1] - r->cx[f0]) > tol * fmax(r->cx[f0], r->cx[f1]))
-        return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                          "reynolds (jfo): periodic seam row j = %d: x-face "
-                          "%d differs from x-face 0",
-                          j, nx);
-    }
     /* (J6) a closed 360 deg film takes oil only through its sides */
     if (!(bc->p_side > bc->p_cav)) {
       int fed = 0;
