@@ -101,8 +101,6 @@ static int thd_create(tpjb_bearing *B) {
     g.form = c->model.energy;
     g.keep_factors = c->model.level == TPJB_LEVEL_TEHD; /* pad responses */
     int st = tpjb_energy_create(&g, tpjb__bearing_lubricant(B), ctx, &t->E[i]);
-    if (st >= 0) /* solver.energy (bearing.h) */
-      st = tpjb_energy_set_params(t->E[i], &c->solver.energy, ctx);
     if (st >= 0) {
       const size_t nl = tpjb_energy_size(t->E[i]);
       t->r_prev[i] = tpjb_calloc(ctx, nl, sizeof(double));
