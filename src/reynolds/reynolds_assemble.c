@@ -12,29 +12,6 @@
 /* geometry helpers                                                       */
 /* ---------------------------------------------------------------------- */
 
-/* Cells on either side of x-face (i, j): *L (at x - dx/2) and *R (at
- * x + dx/2), -1 for the Dirichlet side of a boundary face.  Returns 0 for
- * the periodic alias face i = nx (not a face of its own), else 1. */
-static int xface_cells(const tpjb_reynolds *r, int i, int j, int *L, int *R) {
-  const int nx = r->grid.nx;
-  if (r->grid.periodic_x) {
-    if (i == nx) return 0;
-    *L = (i == 0 ? nx - 1 : i - 1) + nx * j; /* wrap: x = 0 == x = lx */
-    *R = i + nx * j;
-    return 1;
-  }
-  *L = i > 0 ? i - 1 + nx * j : -1;
-  *R = i < nx ? i + nx * j : -1;
-  return 1;
-}
-
-/* Cells on either side of z-face (i, j): *S (z - dz/2), *N (z + dz/2). */
-static void zface_cells(const tpjb_reynolds *r, int i, int j, int *S, int *N) {
-  const int nx = r->grid.nx, nz = r->grid.nz;
-  *S = j > 0 ? i + nx * (j - 1) : -1;
-  *N = j < nz ? i + nx * j : -1;
-}
-
 /* Index in Ax of entry (row, col); -1 if absent (cannot happen for the
  * 5-point pattern built below). */
 static int csc_find(const int *Ap, const int *Ai, int row, int col) {
@@ -66,7 +43,7 @@ void tpjb__reynolds_cell_balance(const tpjb_reynolds *r, const double *kx,
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
       int L, R;
-      if (!xface_cells(r, i, j, &L, &R)) { /* periodic alias of face 0 */
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R)) { /* periodic alias of face 0 */
         if (qx) qx[f] = qx[(nx + 1) * j];
         continue;
       }
@@ -85,7 +62,7 @@ void tpjb__reynolds_cell_balance(const tpjb_reynolds *r, const double *kx,
     for (int i = 0; i < nx; i++) {
       const int f = i + nx * j;
       int S, N;
-      zface_cells(r, i, j, &S, &N);
+      tpjb__reynolds_zface_cells(r, i, j, &S, &N);
       const int bnd = S < 0 || N < 0;
       const double g = (kz && !(j == 0 && r->symmetric_z0))
                            ? tpjb__fv_conductance(kz[f], dx, bnd ? 0.5 * dz : dz)
@@ -141,7 +118,7 @@ static void build_pattern(tpjb_reynolds *r) {
       const int f = i + (nx + 1) * j;
       int L = -1, R = -1;
       r->posx_lr[f] = r->posx_rl[f] = -1;
-      if (!xface_cells(r, i, j, &L, &R) || L < 0 || R < 0) continue;
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R) || L < 0 || R < 0) continue;
       r->posx_lr[f] = csc_find(r->Ap, r->Ai, L, R); /* a_LR: row L, col R */
       r->posx_rl[f] = csc_find(r->Ap, r->Ai, R, L);
     }
@@ -149,7 +126,7 @@ static void build_pattern(tpjb_reynolds *r) {
     for (int i = 0; i < nx; i++) {
       const int f = i + nx * j;
       int S, N;
-      zface_cells(r, i, j, &S, &N);
+      tpjb__reynolds_zface_cells(r, i, j, &S, &N);
       r->posz_sn[f] = r->posz_ns[f] = -1;
       if (S < 0 || N < 0) continue;
       r->posz_sn[f] = csc_find(r->Ap, r->Ai, S, N);
@@ -295,7 +272,7 @@ void tpjb__reynolds_face_conductances(tpjb_reynolds *r) {
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
       int L, R;
-      if (!xface_cells(r, i, j, &L, &R)) {
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R)) {
         r->gx[f] = r->gx[(nx + 1) * j];
         continue;
       }
@@ -309,7 +286,7 @@ void tpjb__reynolds_face_conductances(tpjb_reynolds *r) {
     for (int i = 0; i < nx; i++) {
       const int f = i + nx * j;
       int S, N;
-      zface_cells(r, i, j, &S, &N);
+      tpjb__reynolds_zface_cells(r, i, j, &S, &N);
       const int bnd = S < 0 || N < 0;
       const double g = (j == 0 && r->symmetric_z0)
                            ? 0.0 /* symmetry plane: no flux */
@@ -331,7 +308,7 @@ void tpjb__reynolds_full_film_rhs(tpjb_reynolds *r, const tpjb_reynolds_bc *bc) 
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
       int L, R;
-      if (!xface_cells(r, i, j, &L, &R)) continue;
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R)) continue;
       const double couette = r->cx[f] * dz; /* kg/s along +x */
       if (L >= 0)
         r->f0[L] -= couette;
@@ -365,7 +342,7 @@ void tpjb__reynolds_assemble_rhs(const tpjb_reynolds *r, const unsigned char *ca
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
       int L, R;
-      if (!xface_cells(r, i, j, &L, &R) || L < 0 || R < 0) continue;
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R) || L < 0 || R < 0) continue;
       if (cav[L] != cav[R]) rhs[cav[L] ? R : L] += r->gx[f] * p_cav;
     }
   for (int j = 1; j < nz; j++) /* interior z-faces */
@@ -387,7 +364,7 @@ void tpjb__reynolds_assemble_csc(tpjb_reynolds *r, const unsigned char *cav) {
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
       int L, R;
-      if (!xface_cells(r, i, j, &L, &R) || L < 0 || R < 0) continue;
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R) || L < 0 || R < 0) continue;
       if (!cav[L] && !cav[R]) {
         Ax[r->posx_lr[f]] -= r->gx[f]; /* a_LR = a_RL = -G (accumulates */
         Ax[r->posx_rl[f]] -= r->gx[f]; /* when two faces join one pair) */

@@ -264,6 +264,33 @@ void tpjb__reynolds_mg_start(tpjb_reynolds *r, int hinted, double p_cav);
 int tpjb__reynolds_direct_system(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
                                  int it, int *reuse, tpjb_ctx *ctx);
 
+/* Face-to-cell maps of the 5-point stencil, shared by the Reynolds-condition
+ * assembly and JFO (reynolds_assemble.c, reynolds_jfo.c). */
+/* Cells on either side of x-face (i, j): *L (at x - dx/2) and *R (at
+ * x + dx/2), -1 for the Dirichlet side of a boundary face.  Returns 0 for
+ * the periodic alias face i = nx (not a face of its own), else 1. */
+static inline int tpjb__reynolds_xface_cells(const tpjb_reynolds *r, int i, int j,
+                                             int *L, int *R) {
+  const int nx = r->grid.nx;
+  if (r->grid.periodic_x) {
+    if (i == nx) return 0;
+    *L = (i == 0 ? nx - 1 : i - 1) + nx * j; /* wrap: x = 0 == x = lx */
+    *R = i + nx * j;
+    return 1;
+  }
+  *L = i > 0 ? i - 1 + nx * j : -1;
+  *R = i < nx ? i + nx * j : -1;
+  return 1;
+}
+
+/* Cells on either side of z-face (i, j): *S (z - dz/2), *N (z + dz/2). */
+static inline void tpjb__reynolds_zface_cells(const tpjb_reynolds *r, int i, int j,
+                                              int *S, int *N) {
+  const int nx = r->grid.nx, nz = r->grid.nz;
+  *S = j > 0 ? i + nx * (j - 1) : -1;
+  *N = j < nz ? i + nx * j : -1;
+}
+
 /* Zobrist key of a cell for the set hashes of the cycling guard (R21):
  * the hash of a set is the XOR of its cells' keys, updated per change. */
 static inline unsigned long long tpjb__reynolds_set_key(int c) {

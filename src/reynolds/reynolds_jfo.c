@@ -172,21 +172,6 @@ static int jfo_check(const tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
   return TPJB_SUCCESS;
 }
 
-/* Cells of x-face (i, j) as xface_cells in reynolds.c: L upstream, R
- * downstream, -1 for a Dirichlet side; 0 for the periodic alias face. */
-static int xcells(const tpjb_reynolds *r, int i, int j, int *L, int *R) {
-  const int nx = r->grid.nx;
-  if (r->grid.periodic_x) {
-    if (i == nx) return 0;
-    *L = (i == 0 ? nx - 1 : i - 1) + nx * j;
-    *R = i + nx * j;
-    return 1;
-  }
-  *L = i > 0 ? i - 1 + nx * j : -1;
-  *R = i < nx ? i + nx * j : -1;
-  return 1;
-}
-
 /* Net outflow of every cell plus its source (J2), kg/s:
  *   out_c = sum_faces G (p_c - p_nb) + dz (c_e theta_c - c_w theta_up)
  *           + dx dz (sig_c theta_c + b_c)
@@ -210,7 +195,7 @@ static void jfo_balance(const tpjb_reynolds *r, const double *kx,
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
       int L, R;
-      if (!xcells(r, i, j, &L, &R)) {
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R)) {
         if (qx) qx[f] = qx[(nx + 1) * j];
         continue;
       }
@@ -263,7 +248,7 @@ static int jfo_assemble(tpjb_reynolds *r, const unsigned char *cav,
     for (int i = 0; i <= nx; i++) {
       const int f = i + (nx + 1) * j;
       int L, R;
-      if (!xcells(r, i, j, &L, &R)) continue;
+      if (!tpjb__reynolds_xface_cells(r, i, j, &L, &R)) continue;
       const int bnd = L < 0 || R < 0;
       const double g = tpjb__fv_conductance(r->kx[f], dz, bnd ? 0.5 * dx : dx);
       if (L >= 0) acc[L] += g;
@@ -348,9 +333,8 @@ static int jfo_factor(tpjb_reynolds *r, tpjb_ctx *ctx) {
   return TPJB_SUCCESS;
 }
 
-/* Solve J du = -out in place (du) and apply it to (p, theta) (J5). */
-static int jfo_step(tpjb_reynolds *r, const unsigned char *cav, double *p,
-                    double *th, tpjb_ctx *ctx) {
+/* du = -J^-1 res with the factors of the current set (J5). */
+static int jfo_solve_residual(tpjb_reynolds *r, tpjb_ctx *ctx) {
   struct tpjb__jfo *J = r->jfo;
   const int n = r->n;
   for (int c = 0; c < n; c++) J->du[c] = -J->res[c];
@@ -359,6 +343,16 @@ static int jfo_step(tpjb_reynolds *r, const unsigned char *cav, double *p,
                       "reynolds (jfo): KLU solve failed (status %d)",
                       J->common.status);
   r->stats.solves++;
+  return TPJB_SUCCESS;
+}
+
+/* Solve J du = -out in place (du) and apply it to (p, theta) (J5). */
+static int jfo_step(tpjb_reynolds *r, const unsigned char *cav, double *p,
+                    double *th, tpjb_ctx *ctx) {
+  struct tpjb__jfo *J = r->jfo;
+  const int n = r->n;
+  int st = jfo_solve_residual(r, ctx);
+  if (st) return st;
   for (int c = 0; c < n; c++) {
     if (cav[c])
       th[c] += J->colscale[c] * J->du[c];
@@ -480,7 +474,7 @@ int tpjb_reynolds_jfo_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
         for (int i = 0; i <= nx; i++) {
           int L, R;
           const int f = i + (nx + 1) * jj;
-          if (!xcells(r, i, jj, &L, &R)) {
+          if (!tpjb__reynolds_xface_cells(r, i, jj, &L, &R)) {
             J->sx[f] = J->sx[(nx + 1) * jj];
             continue;
           }
@@ -523,12 +517,8 @@ int tpjb_reynolds_jfo_sensitivity(tpjb_reynolds *r, const double *dkx,
   /* J du = -d out/dq at fixed (p, theta), the set frozen (J5) */
   jfo_balance(r, dkx, dkz, dcx, ds, NULL, ds_const, J->ps, J->ths, &J->bc,
               J->jp.theta_lead, NULL, NULL, J->res);
-  for (int c = 0; c < n; c++) J->du[c] = -J->res[c];
-  if (!klu_solve(J->symbolic, J->numeric, n, 1, J->du, &J->common))
-    return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
-                      "reynolds (jfo): KLU solve failed (status %d)",
-                      J->common.status);
-  r->stats.solves++;
+  int st = jfo_solve_residual(r, ctx);
+  if (st) return st;
   for (int c = 0; c < n; c++) {
     const int cv = J->cavs[c];
     dp[c] = cv ? 0.0 : J->du[c];
