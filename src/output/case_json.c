@@ -20,9 +20,6 @@ static json_t *poly_json(const tpjb_poly *p) {
 }
 
 char *tpjb_io_case_json(const tpjb_case *c, tpjb_ctx *ctx) {
-  static const char *const levels[] = {"hd", "thd", "tehd"};
-  static const char *const energy[] = {"slices", "3d", "bulk"};
-  static const char *const mixing[] = {"supply_flow", "plant", "carry_over"};
   json_t *o = json_object();
   json_object_set_new(o, "name", json_string(c->name));
   const tpjb_bearing_params *b = &c->bearing;
@@ -109,14 +106,12 @@ char *tpjb_io_case_json(const tpjb_case *c, tpjb_ctx *ctx) {
   json_object_set_new(o, "operating", oj);
 
   json_t *mj = json_object();
-  json_object_set_new(mj, "level", json_string(levels[c->model.level]));
+  json_object_set_new(mj, "level", json_string(tpjb__level_name(c->model.level)));
   json_object_set_new(mj, "cavitation",
-                        json_string(c->model.cavitation == TPJB_CAVITATION_JFO
-                                        ? "jfo"
-                                        : "reynolds"));
+                        json_string(tpjb__cavitation_name(c->model.cavitation)));
   json_object_set_new(mj, "cavitation_pressure_Pa", num(c->model.p_cav));
-  json_object_set_new(mj, "energy", json_string(energy[c->model.energy]));
-  json_object_set_new(mj, "mixing", json_string(mixing[c->model.mixing]));
+  json_object_set_new(mj, "energy", json_string(tpjb__energy_name(c->model.energy)));
+  json_object_set_new(mj, "mixing", json_string(tpjb__mixing_name(c->model.mixing)));
   if (c->model.mixing == TPJB_MIXING_CARRY_OVER)
     json_object_set_new(mj, "carry_over", num(c->model.carry_over));
   json_object_set_new(o, "model", mj);

@@ -153,3 +153,20 @@ double tpjb__film_T_mean_C(const tpjb__film_T *ft, size_t c) {
   for (int l = 0; l < ft->ny; l++) s += ft->T[c * (size_t)ft->ny + l];
   return s / ft->ny - 273.15;
 }
+
+/* The case's model options by their YAML names (docs/user/input.md
+ * "model"): one table for the summary and the case echo. */
+const char *tpjb__level_name(tpjb_level l) {
+  return l == TPJB_LEVEL_HD ? "hd" : l == TPJB_LEVEL_THD ? "thd" : "tehd";
+}
+const char *tpjb__cavitation_name(tpjb_cavitation c) {
+  return c == TPJB_CAVITATION_JFO ? "jfo" : "reynolds";
+}
+const char *tpjb__energy_name(int form) {
+  static const char *const en[] = {"slices", "3d", "bulk"};
+  return form >= 0 && form < 3 ? en[form] : "slices";
+}
+const char *tpjb__mixing_name(int form) {
+  static const char *const mx[] = {"supply_flow", "plant", "carry_over"};
+  return form >= 0 && form < 3 ? mx[form] : "supply_flow";
+}

@@ -29,10 +29,6 @@ static json_t *pair(double a, double b) {
   return arr;
 }
 
-static const char *level_name(tpjb_level l) {
-  return l == TPJB_LEVEL_HD ? "hd" : l == TPJB_LEVEL_THD ? "thd" : "tehd";
-}
-
 static int is_thd(const tpjb_case *c) { return c->model.level >= TPJB_LEVEL_THD; }
 
 static double journal_temperature(const tpjb_case *c,
@@ -78,18 +74,14 @@ char *tpjb_io_summary_json(const tpjb_case *c, const tpjb_bearing_result *r,
   json_t *o = json_object();
   int tilting = c->bearing.type == TPJB_BEARING_TILTING_PAD;
   json_object_set_new(o, "case", json_string(c->name));
-  json_object_set_new(o, "model", json_string(level_name(c->model.level)));
+  json_object_set_new(o, "model", json_string(tpjb__level_name(c->model.level)));
   {
-    static const char *const en[] = {"slices", "3d", "bulk"};
-    static const char *const mx[] = {"supply_flow", "plant", "carry_over"};
     json_t *mo = json_object();
     json_object_set_new(mo, "cavitation",
-                        json_string(c->model.cavitation == TPJB_CAVITATION_JFO
-                                        ? "jfo"
-                                        : "reynolds"));
+                        json_string(tpjb__cavitation_name(c->model.cavitation)));
     json_object_set_new(mo, "cavitation_pressure_Pa", num(c->model.p_cav));
-    json_object_set_new(mo, "energy", json_string(en[c->model.energy]));
-    json_object_set_new(mo, "mixing", json_string(mx[c->model.mixing]));
+    json_object_set_new(mo, "energy", json_string(tpjb__energy_name(c->model.energy)));
+    json_object_set_new(mo, "mixing", json_string(tpjb__mixing_name(c->model.mixing)));
     json_object_set_new(o, "model_options", mo);
   }
   json_object_set_new(o, "bearing_type",
@@ -292,7 +284,7 @@ void tpjb_io_summary_print(FILE *out, const tpjb_case *c,
   int tilting = c->bearing.type == TPJB_BEARING_TILTING_PAD;
   fprintf(out, "%s\n", c->name);
   fprintf(out, "  model %s, %s bearing, %d pads, %.4g Hz (%.0f rpm), %s\n",
-          level_name(c->model.level), tilting ? "tilting-pad" : "fixed-geometry",
+          tpjb__level_name(c->model.level), tilting ? "tilting-pad" : "fixed-geometry",
           c->bearing.n_pads, c->operating.speed / (2 * TPJB_PI),
           c->operating.speed * 60 / (2 * TPJB_PI),
           r->converged ? "converged" : "NOT CONVERGED");

@@ -68,6 +68,12 @@ int tpjb__folder_had_result(const tpjb_io_folder *f);
 /* A warnings list as the summary's "warnings" array (output.c). */
 json_t *tpjb__warnings_json(const tpjb_warnings *w);
 
+/* ---- the model options' YAML names (common.c) ---------------------------- */
+const char *tpjb__level_name(tpjb_level l);
+const char *tpjb__cavitation_name(tpjb_cavitation c);
+const char *tpjb__energy_name(int form);
+const char *tpjb__mixing_name(int form);
+
 /* ---- the film temperature in the order of the output files (common.c) ----- */
 
 /* The energy module stores the ny layers of a cell from the pad face
