@@ -45,6 +45,17 @@ void tpjb_transient_params_default(tpjb_transient_params *p) {
   p->h_max = 0.0;
 }
 
+/* A failed evaluation in an IDA callback: the first error is kept with its
+ * time; a closed film at a trial state is recoverable (IDA retries with a
+ * smaller step), anything else stops the run. */
+static int callback_failed(tpjb_transient *tr, int st, double t) {
+  if (!tr->status) {
+    tr->status = st;
+    tr->t_fail = t;
+  }
+  return st == TPJB_ERR_NO_SOLUTION ? 1 : -1;
+}
+
 /* G = [x' - v; M v' - F(x, v, t)], transient.md T2. */
 static int residual_fn(realtype t, N_Vector yy, N_Vector yp, N_Vector rr,
                        void *user) {
@@ -55,14 +66,7 @@ static int residual_fn(realtype t, N_Vector yy, N_Vector yp, N_Vector rr,
   tr->residuals++;
   int st = tpjb_system_residual(tr->S, &tr->map, y, y + n, t, tr->F, NULL,
                                 NULL, tr->ev, tr->ctx);
-  if (st < 0) {
-    if (!tr->status) {
-      tr->status = st;
-      tr->t_fail = t;
-    }
-    /* a closed film at a trial state: IDA retries with a smaller step */
-    return st == TPJB_ERR_NO_SOLUTION ? 1 : -1;
-  }
+  if (st < 0) return callback_failed(tr, st, t);
   for (int i = 0; i < n; i++) r[i] = d[i] - y[n + i];
   for (int i = 0; i < n; i++) {
     double s = -tr->F[i];
@@ -83,13 +87,7 @@ static int jacobian_fn(realtype t, realtype cj, N_Vector yy, N_Vector yp,
   tr->jacobians++;
   int st = tpjb_system_residual(tr->S, &tr->map, y, y + n, t, tr->F,
                                 tr->dFdx, tr->dFdv, tr->ev, tr->ctx);
-  if (st < 0) {
-    if (!tr->status) {
-      tr->status = st;
-      tr->t_fail = t;
-    }
-    return st == TPJB_ERR_NO_SOLUTION ? 1 : -1;
-  }
+  if (st < 0) return callback_failed(tr, st, t);
   double *A = SUNDenseMatrix_Data(Jm); /* column-major, leading dim N */
   memset(A, 0, sizeof(double) * (size_t)N * (size_t)N);
   for (int i = 0; i < n; i++) {
