@@ -259,6 +259,18 @@ int tpjb_pad_film_sensitivity(tpjb_pad *p, const tpjb_pad_conditions *cond,
                               const double *dw, const double *dwdot,
                               double *dp, double dQ[TPJB_Q_COUNT],
                               tpjb_ctx *ctx);
+/* The speed sensitivity of the last evaluation (transient.md T17c): with
+ * its cavitated set and film properties (viscosity, density, the THD
+ * fields) frozen, the pressure's response dp (nx nz cells, Pa per rad/s;
+ * may be NULL) and the generalized forces' dQ/domega (may be NULL) to the
+ * journal speed cond->omega (the conditions of that evaluation): the
+ * Couette term rho U b h and, on turbulent faces, the flow factors' Re.
+ * The last evaluation must have succeeded under the Reynolds condition
+ * (TPJB_ERR_INPUT otherwise, and for a turbulent film at omega = 0). One
+ * Reynolds sensitivity solve, no allocation. */
+int tpjb_pad_speed_sensitivity(tpjb_pad *p, const tpjb_pad_conditions *cond,
+                               double *dp, double dQ[TPJB_Q_COUNT],
+                               tpjb_ctx *ctx);
 /* dp/dq_l (cells, Pa per unit of q_l) of the last evaluation with
  * TPJB_PAD_JACOBIAN for a degree of freedom l of its mask (borrowed, valid
  * until the next evaluation); NULL otherwise. */

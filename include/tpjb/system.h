@@ -185,6 +185,14 @@ int tpjb_system_residual(tpjb_system *s, const tpjb_system_map *map,
                          const double *x, const double *xdot, double t,
                          double *F, double *dFdx, double *dFdxdot,
                          tpjb_pad_eval *ev, tpjb_ctx *ctx);
+/* dF/domega (map->n, N s or N m s) at the pads' last evaluations (those of
+ * the last tpjb_system_residual, at its state, rates and conditions): the
+ * films' derivative in the journal speed of the conditions with each pad's
+ * cavitated set and film properties frozen (tpjb_pad_speed_sensitivity;
+ * transient.md T17c), the load and the pivot laws not depending on it.
+ * One Reynolds sensitivity solve per pad; TPJB_ERR_INPUT under JFO. */
+int tpjb_system_speed_derivative(tpjb_system *s, const tpjb_system_map *map,
+                                 double *dFdW, tpjb_ctx *ctx);
 /* One pad at the film state q (rates qdot, NULL: at rest), what and mask
  * as tpjb_pad_evaluate, with the system's conditions; the error as above. */
 int tpjb_system_pad_evaluate(tpjb_system *s, int pad, const double *q,

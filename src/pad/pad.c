@@ -804,3 +804,45 @@ int tpjb_pad_film_sensitivity(tpjb_pad *P, const tpjb_pad_conditions *cond,
   if (dQ) generalized(P, dp, dQ);
   return TPJB_SUCCESS;
 }
+
+/* dQ/domega at the last evaluation (transient.md T17c): with the cavitated
+ * set and the film properties frozen, the Couette coefficient rho U b h is
+ * linear in U = omega R and, on turbulent faces, the flow factors follow
+ * Re ~ |U|: dkx = rho a2 h^3 (Re dg/dRe) / omega. The boundary pressures
+ * do not depend on the speed. One more sensitivity solve on the factors of
+ * the last solve. */
+int tpjb_pad_speed_sensitivity(tpjb_pad *P, const tpjb_pad_conditions *cond,
+                               double *dp, double dQ[TPJB_Q_COUNT],
+                               tpjb_ctx *ctx) {
+  if (!P->last_ok || P->jfo)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "pad: a speed sensitivity needs a successful "
+                      "evaluation under the Reynolds condition before it");
+  const double w = cond->omega;
+  if (P->turb_on && w == 0.0)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "pad: a turbulent film's speed sensitivity at rest");
+  const tpjb_energy_props *pr = P->props;
+  const double kfac = cond->rho / (12.0 * cond->mu);
+  const double cfac = 0.5 * cond->rho * P->R; /* d(rho U b)/domega, HD */
+  for (int m = 0; m < P->nfx; m++) {
+    const double h = P->hx[m];
+    P->dcx[m] = tpjb__film_couette(pr ? pr->rhox[m] * P->R * pr->bx[m] : cfac, h);
+    P->dkx[m] = P->turb_on
+                    ? tpjb__film_poiseuille(pr ? pr->rhox[m] * pr->a2x[m] : kfac, h) *
+                          P->tdx[m] / w
+                    : 0.0;
+  }
+  for (int m = 0; m < P->nfz; m++)
+    P->dkz[m] = P->turb_on
+                    ? tpjb__film_poiseuille(pr ? pr->rhoz[m] * pr->a2z[m] : kfac,
+                                            P->hz[m]) * P->tdz[m] / w
+                    : 0.0;
+  double *out = dp ? dp : P->dp;
+  int st = tpjb_reynolds_sensitivity(P->rey, P->turb_on ? P->dkx : NULL,
+                                     P->turb_on ? P->dkz : NULL, P->dcx, NULL,
+                                     out, ctx);
+  if (st < 0) return st;
+  if (dQ) generalized(P, out, dQ);
+  return TPJB_SUCCESS;
+}

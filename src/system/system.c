@@ -329,3 +329,24 @@ void tpjb_system_mass(const tpjb_system *s, const tpjb_system_map *map,
     }
   }
 }
+
+int tpjb_system_speed_derivative(tpjb_system *s, const tpjb_system_map *map,
+                                 double *dFdW, tpjb_ctx *ctx) {
+  double dQ[TPJB_MAX_PADS][TPJB_Q_COUNT];
+  for (int i = 0; i < s->n_pads; i++) {
+    const int st = tpjb_pad_speed_sensitivity(s->pads[i], &s->cond, NULL, dQ[i], ctx);
+    if (st < 0) return st;
+  }
+  /* the films' part of F only: the load and the pivot laws do not depend
+   * on the speed */
+  for (int v = 0; v < map->n; v++) {
+    const int k = map->dof[v].kind, i = map->dof[v].pad;
+    double d = 0.0;
+    if (i < 0)
+      for (int p = 0; p < s->n_pads; p++) d += dQ[p][k];
+    else
+      d = dQ[i][k];
+    dFdW[v] = d;
+  }
+  return TPJB_SUCCESS;
+}

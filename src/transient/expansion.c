@@ -2,7 +2,8 @@
  * each bearing's generalized force as a first-order expansion about the
  * state of an exact film solve,
  *
- *   E(x, v, t) = F*(x*, v*) - L(t*) + L(t) + dF/dx (x - x*) + dF/dv (v - v*),
+ *   E(x, v, t) = F*(x*, v*) - L(t*) + L(t) + dF/dx (x - x*) + dF/dv (v - v*)
+ *                + dF/dW (W(t) - W*)   (the speed term, expansion_speed.c),
  *
  * L the system's load (journal rows), renewed between IDA's steps when the
  * expansion's predicted error would exceed the tolerance; each new model
@@ -13,6 +14,7 @@
 #include <string.h>
 
 #include "tpjb/pad.h"
+#include "expansion_speed.h"
 #include "pad_elastic.h"
 #include "transient_impl.h"
 
@@ -48,6 +50,7 @@ int tpjb__tr_bearing_solve(tpjb_transient *tr, int b, const double *z,
   int st = tpjb_system_residual(B->S, &B->map, B->xs, B->vs, t, B->F,
                                 jac ? B->dFdx : NULL, jac ? B->dFdv : NULL,
                                 B->ev, ctx);
+  if (st >= 0 && jac && tr->fm) st = tpjb__tr_ws_derivative(tr, b, W, ctx); /* T17c */
   if (st >= 0) { /* T17: the films near closing are exact */
     B->h_last = INFINITY;
     for (int i = 0; i < tpjb_system_n_pads(B->S); i++)
@@ -123,9 +126,10 @@ static int chain_needs_exact(const tr_bearing *B, double t) {
 static void expansion_force(const tr_bearing *B, const double *F0,
                             const double *x0, const double *v0,
                             const double *Jx, const double *Jv,
-                            const double *L, double *F) {
+                            const double *L, const double *FW, double dW,
+                            double *F) {
   const int n = B->map.n;
-  for (int i = 0; i < n; i++) F[i] = F0[i] + L[i];
+  for (int i = 0; i < n; i++) F[i] = F0[i] + L[i] + FW[i] * dW; /* T17c */
   for (int j = 0; j < n; j++) {
     const double dx = B->xs[j] - x0[j], dv = B->vs[j] - v0[j];
     const double *cx = Jx + (size_t)n * j, *cv = Jv + (size_t)n * j;
@@ -135,8 +139,8 @@ static void expansion_force(const tr_bearing *B, const double *F0,
 
 /* the chain's force at B's gathered xs, vs and t into F (Fex: the exact
  * force there, needed when an exact model weighs in) */
-static void chain_force(const tr_bearing *B, double t, const double *Fex,
-                        double *F) {
+static void chain_force(const tr_bearing *B, double t, double W,
+                        const double *Fex, double *F) {
   const int n = B->map.n;
   double L[TPJB_SYSTEM_MAX_DOFS] = {0}, w[TR_CHAIN];
   load_rows(B, t, L);
@@ -150,7 +154,8 @@ static void chain_force(const tr_bearing *B, double t, const double *Fex,
     }
     const double *Jx = B->cJ + (size_t)2 * k * n * n, *Jv = Jx + (size_t)n * n;
     double Fk[TPJB_SYSTEM_MAX_DOFS];
-    expansion_force(B, B->cF[k], B->cx[k], B->cv[k], Jx, Jv, L, Fk);
+    expansion_force(B, B->cF[k], B->cx[k], B->cv[k], Jx, Jv, L, B->cFW[k],
+                    W - B->cW[k], Fk);
     for (int i = 0; i < n; i++) F[i] += w[k] * Fk[i];
   }
 }
@@ -189,7 +194,7 @@ void tpjb__tr_expansion_derivs(tr_bearing *B, double t, const double **Jx,
  * expansion about B's gathered xs, vs with the force F (load included)
  * and derivatives B->dFdx, B->dFdv. 0 when the chain is full. */
 static int chain_push(tr_bearing *B, int exact, double t, double tau,
-                      const double *F) {
+                      double W, const double *F) {
   const int n = B->map.n;
   const size_t nn = (size_t)n * (size_t)n;
   if (!(tau > 0.0)) B->nch = 0;
@@ -209,6 +214,8 @@ static int chain_push(tr_bearing *B, int exact, double t, double tau,
     memcpy(B->cv[k], B->vs, sizeof(double) * (size_t)n);
     memcpy(B->cJ + 2 * k * nn, B->dFdx, sizeof(double) * nn);
     memcpy(B->cJ + (2 * k + 1) * nn, B->dFdv, sizeof(double) * nn);
+    memcpy(B->cFW[k], B->dFdW, sizeof(double) * (size_t)n);
+    B->cW[k] = W;
   }
   return 1;
 }
@@ -228,15 +235,17 @@ static void chain_prune(tr_bearing *B, double t) {
     memcpy(B->cx[d], B->cx[k], sizeof B->cx[d]);
     memcpy(B->cv[d], B->cv[k], sizeof B->cv[d]);
     memcpy(B->cJ + 2 * d * nn, B->cJ + 2 * k * nn, sizeof(double) * 2 * nn);
+    memcpy(B->cFW[d], B->cFW[k], sizeof B->cFW[d]);
+    B->cW[d] = B->cW[k];
   }
   B->nch -= drop;
 }
 
 /* B's latest expansion at its gathered xs, vs (load included) */
-static void expansion_only(const tr_bearing *B, double t, double *F) {
+static void expansion_only(const tr_bearing *B, double t, double W, double *F) {
   double L[TPJB_SYSTEM_MAX_DOFS] = {0};
   load_rows(B, t, L);
-  expansion_force(B, B->eF, B->ex, B->evv, B->eJx, B->eJv, L, F);
+  expansion_force(B, B->eF, B->ex, B->evv, B->eJx, B->eJv, L, B->eFW, W - B->eW, F);
 }
 
 int tpjb__tr_expansion_exact_free(const tpjb_transient *tr, double t) {
@@ -266,7 +275,7 @@ int tpjb__tr_expansion_residual(tpjb_transient *tr, const double *z,
       tpjb__tr_bearing_gather(B, z, w);
       B->fx_valid = 0;
     }
-    if (B->nch) chain_force(B, t, Fex, B->F);
+    if (B->nch) chain_force(B, t, W, Fex, B->F);
   }
   if (solved) tr->residuals++;
   else tr->fm_expanded++;
@@ -276,15 +285,15 @@ int tpjb__tr_expansion_residual(tpjb_transient *tr, const double *z,
 int tpjb__tr_expansion_in_use(const tpjb_transient *tr, double W) {
   if (!tr->fm) return 0;
   for (int b = 0; b < tr->nb; b++)
-    if (!tr->b[b].evalid || tr->b[b].eW != W) return 0;
+    if (!tr->b[b].evalid || (!tr->fm_ws && tr->b[b].eW != W)) return 0;
   return 1;
 }
 
 /* the distance of (x, v) from the expansion point in the tolerance scales
  * (x_scale for x, x_scale r for v) */
 static double distance(const tpjb_transient *tr, const tr_bearing *B,
-                       const double *x, const double *v) {
-  double d = 0.0;
+                       const double *x, const double *v, double W) {
+  double d = tpjb__tr_ws_distance(tr, W, B->eW); /* T17c */
   for (int j = 0; j < B->map.n; j++) {
     const double s = B->map.dof[j].x_scale;
     d = fmax(d, fabs(x[j] - B->ex[j]) / s);
@@ -303,11 +312,12 @@ static double distance(const tpjb_transient *tr, const tr_bearing *B,
 static double observe_force(tpjb_transient *tr, tr_bearing *B, double t,
                             const double *F, int report) {
   const int n = B->map.n;
-  double Fe[TPJB_SYSTEM_MAX_DOFS];
-  expansion_only(B, t, Fe);
+  double Fe[TPJB_SYSTEM_MAX_DOFS], W, A, phi;
+  tpjb__tr_speed(tr, t, &W, &A, &phi);
+  expansion_only(B, t, W, Fe);
   double e = 0.0;
   for (int i = 0; i < n; i++) e = fmax(e, fabs(F[i] - Fe[i]) / B->efs[i]);
-  const double d = distance(tr, B, B->xs, B->vs);
+  const double d = distance(tr, B, B->xs, B->vs, W);
   /* the estimate follows the latest observation, falling at most by half
    * per observation (one lucky point does not drop it) */
   if (d > 0.0) {
@@ -344,8 +354,8 @@ static int renew(tpjb_transient *tr, int b, const double *z, const double *w,
   tr->fm_refresh++;
   int st = tpjb__tr_bearing_solve(tr, b, z, w, t, W, 1, ctx);
   if (st < 0) return st;
-  if (B->evalid && B->eW == W) observe(tr, B, t);
-  chain_push(B, 0, t, tr->fm_blend, B->F);
+  if (B->evalid && (tr->fm_ws || B->eW == W)) observe(tr, B, t);
+  chain_push(B, 0, t, tr->fm_blend, W, B->F);
   set_latest(tr, B, t, W);
   B->evalid = 1;
   B->esteps = 0;
@@ -371,6 +381,7 @@ static void set_latest(tpjb_transient *tr, tr_bearing *B, double t, double W) {
   memcpy(B->evv, B->vs, sizeof(double) * (size_t)n);
   memcpy(B->eJx, B->dFdx, sizeof(double) * (size_t)n * n);
   memcpy(B->eJv, B->dFdv, sizeof(double) * (size_t)n * n);
+  memcpy(B->eFW, B->dFdW, sizeof(double) * (size_t)n);
   /* force scales: the force of a change of every coordinate by its
    * tolerance scale */
   for (int i = 0; i < n; i++) {
@@ -391,9 +402,9 @@ static void go_exact(tpjb_transient *tr, double t, double tau) {
   for (int b = 0; b < tr->nb; b++) {
     tr_bearing *B = &tr->b[b];
     if (B->nch && B->cexact[B->nch - 1]) continue;
-    if (!chain_push(B, 1, t, tau, NULL)) {
+    if (!chain_push(B, 1, t, tau, 0.0, NULL)) {
       B->nch = 0; /* full: at once */
-      chain_push(B, 1, t, 0.0, NULL);
+      chain_push(B, 1, t, 0.0, 0.0, NULL);
     }
     B->evalid = 0;
   }
@@ -404,6 +415,7 @@ int tpjb__tr_expansion_init(tpjb_transient *tr, const double *y, double t,
   double W, A, phi;
   tpjb__tr_speed(tr, t, &W, &A, &phi);
   if (!blend) tr->fm_blend = 0.0;
+  tpjb__tr_ws_setup(tr); /* T17c */
   tr->fm_win_steps = tr->fm_win_renew = 0;
   for (int b = 0; b < tr->nb; b++) {
     tr_bearing *B = &tr->b[b];
@@ -479,12 +491,12 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
      * tolerance over the pause */
     for (int b = 0; b < tr->nb; b++) {
       tr_bearing *B = &tr->b[b];
-      if (B->fx_valid && B->eW == W &&
+      if (B->fx_valid && (tr->fm_ws || B->eW == W) &&
           observe_force(tr, B, B->fx_t, B->fx, 0) > RENEW_FRACTION * tr->fm_tol)
         tr->fm_paused = tr->fm_pause_len;
     }
     if (near && tr->fm_paused < 2) tr->fm_paused = 2; /* held near closing */
-    if (--tr->fm_paused > 0 || A != 0.0) return TPJB_SUCCESS;
+    if (--tr->fm_paused > 0 || (A != 0.0 && !tr->fm_ws)) return TPJB_SUCCESS;
     tr->fm_resumed = tr->fm_steps;
     return tpjb__tr_expansion_init(tr, y, t, 1, ctx); /* resumed here */
   }
@@ -495,8 +507,10 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
    * speed); once it is constant the expansions are made at it */
   int speed_changed = 0;
   for (int b = 0; b < tr->nb; b++)
-    if (!tr->b[b].evalid || tr->b[b].eW != W) speed_changed = 1;
-  if (A != 0.0) {
+    if (!tr->b[b].evalid || (!tr->fm_ws && tr->b[b].eW != W)) speed_changed = 1;
+  /* with the speed term (T17c) an expansion models the films at another
+   * speed: the normal renewal logic below, the speed in the distance */
+  if (A != 0.0 && !tr->fm_ws) {
     /* at once: an expansion at another speed is no model of the films */
     for (int b = 0; b < tr->nb; b++)
       if (tr->b[b].evalid) tr->b[b].nch = 0;
@@ -523,10 +537,12 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
       xn[j] = B->eprev ? 2.0 * B->xs[j] - B->px[j] : B->xs[j];
       vn[j] = B->eprev ? 2.0 * B->vs[j] - B->pv[j] : B->vs[j];
     }
-    const double d = fmax(distance(tr, B, B->xs, B->vs),
-                          distance(tr, B, xn, vn));
+    const double Wn = B->eprev ? 2.0 * W - B->pW : W;
+    const double d = fmax(distance(tr, B, B->xs, B->vs, W),
+                          distance(tr, B, xn, vn, Wn));
     memcpy(B->px, B->xs, sizeof(double) * (size_t)n);
     memcpy(B->pv, B->vs, sizeof(double) * (size_t)n);
+    B->pW = W;
     B->eprev = 1;
     B->esteps++;
     int st = TPJB_SUCCESS;

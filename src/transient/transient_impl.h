@@ -68,6 +68,12 @@ typedef struct {
   double fx[TPJB_SYSTEM_MAX_DOFS], fx_t;
   int fx_valid;
   double h_last; /* the pads' least h_min at its last exact solve (T17) */
+  /* the speed term of the expansion (T17c, expansion_speed.c): dF/dW of
+   * the last solve with derivatives, of the latest expansion and of the
+   * chain's models (their speeds cW), the speed at the previous step */
+  double dFdW[TPJB_SYSTEM_MAX_DOFS], eFW[TPJB_SYSTEM_MAX_DOFS];
+  double cFW[TR_CHAIN][TPJB_SYSTEM_MAX_DOFS], cW[TR_CHAIN];
+  double pW;
 } tr_bearing;
 
 /* A TABLE support of a rotor (T5b): its K, C against speed, in the
@@ -178,6 +184,10 @@ struct tpjb_transient {
   long fm_steps, fm_resumed, fm_pause_len; /* steps, the step of the last
                                               resumption, the last pause */
   double fm_err;
+  /* T17c: the expansions carry dF/dW (a speed profile on films whose
+   * speed derivative is exact), the floor of the speed scale (rad/s) */
+  int fm_ws;
+  double fm_ws_floor;
 };
 
 /* engine.c */

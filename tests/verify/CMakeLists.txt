@@ -43,6 +43,7 @@ tpjb_test(verify_transient_rotor_modes SOURCES verify_transient_rotor_modes.c LA
 tpjb_test(verify_transient_forces SOURCES verify_transient_forces.c LABELS verify DEPS tpjb tpjb_lapacke)
 tpjb_test(verify_transient_jacobian SOURCES verify_transient_jacobian.c LABELS verify DEPS tpjb)
 tpjb_test(verify_transient_expansion SOURCES verify_transient_expansion.c LABELS verify DEPS tpjb)
+tpjb_test(verify_transient_expramp SOURCES verify_transient_expramp.c LABELS verify DEPS tpjb)
 tpjb_test(verify_level1 SOURCES verify_level1.c LABELS verify)
 tpjb_test(verify_turbulence SOURCES verify_turbulence.c LABELS verify)
 tpjb_test(verify_turbulence_skip SOURCES verify_turbulence_skip.c LABELS verify)

@@ -16,9 +16,13 @@
  *    limit cycle of verify_transient_whirl), 0.1 s: the expansions are
  *    renewed far more often per step than in 1 (or paused), and the
  *    journal stays within 1 % of the exact run's largest motion.
- * 4. under a speed profile the ramp's residuals are exact: the same
- *    release with a ramp 8000 -> 8400 rpm over 10 ms, then held, ends
- *    within 1e-3 of the exact run's motion.
+ * 4. under a speed profile the expansions carry the speed term (T17c):
+ *    the same release with a ramp 8000 -> 8400 rpm over 10 ms, then held,
+ *    within 2e-3 of the exact run's motion (measured 1.14e-3; with the
+ *    ramp's residuals exact it was below 1e-3: the ramp's offset, 0.5 um
+ *    of journal motion, is the expansion's own one-sided error of a few
+ *    film_tol C_b, verify_transient_expramp) with a tenth of its film
+ *    solves.
  * 5. a rotating load at rtol 1e-8 (below): the expansions pause and
  *    resume; steps, error-test failures and motion against the exact run.
  * Case 1 also counts the error-test failures: a renewal blends its model
@@ -284,7 +288,8 @@ int main(void) {
   double r4 = 0.0;
   const double d4 = rigid("florence-five-pad", ff, 2, 0.5e-6, 0.03, 1e-4, 1, &r4, s, ctx);
   printf("  difference %.3e of the motion; film solves %ld -> %ld\n", d4, s[0], s[1]);
-  CHECK(d4 < 1e-3);
+  CHECK(d4 < 2e-3);
+  CHECK(s[1] * 10 <= s[0]);
   printf("5. florence-five-pad under a rotating load, rtol 1e-8, 12 revolutions\n");
   small_orbit(ctx);
   tpjb_ctx_destroy(&ctx);
