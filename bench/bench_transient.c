@@ -18,7 +18,12 @@
  *    bodies), released as rigid, 0.05 s, the pads' deformation frozen and
  *    quasi-static (transient.md T18).
  *
- * CASE rigid, jfo, tehd, cb, cb30, full; all (default): all six. REPS
+ *  - runup: the W1 rotor (Craig-Bampton, 30 x 10) with its unbalance from
+ *    the static solution at 4000 rpm along a ramp to 8000 rpm in 0.1 s,
+ *    with the exact films and with the film expansion (T17c): wall and
+ *    CPU medians, residuals, renewals, the response nodes' difference.
+ *
+ * CASE rigid, jfo, tehd, cb, cb30, full, runup; all (default): all seven. REPS
  * (default 3): the median of that many runs of each case. DURATION_S
  * replaces each case's simulated time. Environment BENCH_SET=KEY=VALUE:
  * one --set override of the rigid journal's case (e.g.
@@ -30,6 +35,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/resource.h>
 
 #include "bench_common.h"
 #include "tpjb/io.h"
@@ -350,6 +356,96 @@ int main(int argc, char **argv) {
     free(tc.buf);
     free(xr);
     tpjb_transient_destroy(&T);
+    tpjb_rotor_destroy(&r);
+    free(rc);
+  }
+  /* runup: the W1 rotor (Craig-Bampton, bearings on 30 x 10) with its
+   * unbalance from the static solution at 4000 rpm along 40000 rpm/s to
+   * 8000 rpm (0.1 s), 32 samples a revolution of 8000 rpm; the exact films
+   * and the expansion with its speed term (transient.md T17c), REPS runs
+   * each, the medians of wall and CPU seconds, and the largest difference
+   * of the four response nodes' x, y over the exact run's largest motion */
+  if (want(list, "runup")) {
+    tpjb_io_rotor_case *rc = malloc(sizeof *rc);
+    tpjb_rotor *r = NULL;
+    const double W0 = 4000.0 * TPJB_PI / 30.0, W1 = 8000.0 * TPJB_PI / 30.0;
+    const double te = dur > 0.0 ? dur : 0.1;
+    if (!rc || tpjb_io_rotor_read("rotor-paper000-w1", NULL, 0, rc, ctx)) return fail(ctx);
+    for (int s = 0; s < rc->rotor.n_supports; s++) {
+      tpjb_mesh_params *m = &rc->rotor.supports[s].bearing.mesh;
+      m->nx = 30, m->nz = 10;
+    }
+    if (tpjb_rotor_create(&rc->rotor, ctx, &r) || tpjb_rotor_set_speed(r, W0, ctx))
+      return fail(ctx);
+    const double dto = 2 * TPJB_PI / W1 / 32;
+    const long cap = (long)(te / dto) + 2;
+    double *nodes[2] = {calloc((size_t)cap * 8, sizeof(double)),
+                        calloc((size_t)cap * 8, sizeof(double))};
+    long kept[2] = {0, 0};
+    for (int e = 0; e < 2; e++) {
+      tpjb_transient_params p;
+      tpjb_transient_params_default(&p);
+      p.reduction = TPJB_TRANSIENT_CRAIG_BAMPTON;
+      p.film_model = e ? TPJB_TRANSIENT_FILM_EXPANSION : TPJB_TRANSIENT_FILM_EXACT;
+      const char *t = getenv("BENCH_FILM_TOL");
+      if (t) p.film_tol = atof(t);
+      p.n_speed = 2;
+      p.speed_t[0] = 0.0, p.speed_w[0] = W0;
+      p.speed_t[1] = 0.1, p.speed_w[1] = W1;
+      tpjb_transient *T = NULL;
+      double *xr = NULL;
+      if (tpjb_transient_rotor_create(r, &p, ctx, &T) ||
+          !(xr = calloc((size_t)tpjb_transient_n_state(T), sizeof *xr)))
+        return fail(ctx);
+      tpjb_transient_base_state(T, xr);
+      const int n = tpjb_transient_n_state(T);
+      trace tc = {0, 0, cap, calloc((size_t)cap * 2 * (size_t)n, sizeof(double))};
+      double cpu[99];
+      for (int q = 0; q < reps; q++) {
+        tc.k = 0;
+        struct rusage u0, u1;
+        getrusage(RUSAGE_SELF, &u0);
+        if (tpjb_transient_run(T, 0.0, xr, NULL, te, dto, keep, &tc, &st, ctx))
+          return fail(ctx);
+        getrusage(RUSAGE_SELF, &u1);
+        cpu[q] = (double)(u1.ru_utime.tv_sec - u0.ru_utime.tv_sec) +
+                 1e-6 * (double)(u1.ru_utime.tv_usec - u0.ru_utime.tv_usec) +
+                 (double)(u1.ru_stime.tv_sec - u0.ru_stime.tv_sec) +
+                 1e-6 * (double)(u1.ru_stime.tv_usec - u0.ru_stime.tv_usec);
+        w[q] = st.wall;
+      }
+      for (long k = 0; k < tc.k; k++)
+        for (int j = 0; j < 4; j++) {
+          double qn[4];
+          tpjb_transient_rotor_node(T, tc.buf + (size_t)k * 2 * n,
+                                    tpjb_rotor_node_at(r, rc->analysis.response_at[j]), qn);
+          nodes[e][k * 8 + 2 * j] = qn[0];
+          nodes[e][k * 8 + 2 * j + 1] = qn[1];
+        }
+      kept[e] = tc.k;
+      const double wm = bench_median(w, reps), cm = bench_median(cpu, reps);
+      report(e ? "transient_runup_w1_expansion" : "transient_runup_w1_exact",
+             e ? "W1 rotor run-up 4000 -> 8000 rpm, Craig-Bampton, 30 x 10, film expansion"
+               : "W1 rotor run-up 4000 -> 8000 rpm, Craig-Bampton, 30 x 10, exact films",
+             2 * n, wm / te, reps, &st, te);
+      fprintf(stderr, "  run-up %s: wall %.3f s, CPU %.3f s (medians of %d); %ld "
+              "residuals, %ld jacobians, %ld samples, %ld renewals, %ld paused steps\n",
+              e ? "expansion" : "exact", wm, cm, reps, st.residuals, st.jacobians,
+              st.samples, st.film_refreshes, st.film_paused);
+      free(tc.buf);
+      free(xr);
+      tpjb_transient_destroy(&T);
+    }
+    double dmax = 0.0, amax = 0.0;
+    for (long k = 0; k < kept[0] && k < kept[1]; k++)
+      for (int i = 0; i < 8; i++) {
+        dmax = fmax(dmax, fabs(nodes[1][k * 8 + i] - nodes[0][k * 8 + i]));
+        amax = fmax(amax, fabs(nodes[0][k * 8 + i] - nodes[0][i]));
+      }
+    fprintf(stderr, "  run-up: the response nodes' largest difference %.3g m, %.3g "
+            "of the largest motion %.3g m\n", dmax, dmax / amax, amax);
+    free(nodes[0]);
+    free(nodes[1]);
     tpjb_rotor_destroy(&r);
     free(rc);
   }

@@ -503,8 +503,8 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
   if (++tr->fm_win_steps > WINDOW_STEPS)
     tr->fm_win_steps = 1, tr->fm_win_renew = 0;
   const long renew0 = tr->fm_refresh;
-  /* while the speed changes the films are exact (no derivative in the
-   * speed); once it is constant the expansions are made at it */
+  /* without the speed term (T17c: elastic pads) the films are exact while
+   * the speed changes; once it is constant the expansions are made at it */
   int speed_changed = 0;
   for (int b = 0; b < tr->nb; b++)
     if (!tr->b[b].evalid || (!tr->fm_ws && tr->b[b].eW != W)) speed_changed = 1;
