@@ -453,6 +453,16 @@ typedef struct {
   int n_parts;
   long part_ny[TPJB_IO_THERMAL_PARTS];
   double part_balance[TPJB_IO_THERMAL_PARTS];
+  /* format 2: a rotor case's Morton loop in time (thermal_transient.md
+   * §12), the record `morton WIDTH ROWS N`: loop_width values a row for
+   * the series' rows (loop_series, row-major) and n_loop values of the
+   * loop's state between steps (loop; 0 at the cold start). has_loop 1:
+   * written; the reader keeps has_loop and loop_width (the caller's) and
+   * refuses a checkpoint without the record or of another width. Both
+   * arrays malloc'd (the reader reallocates; the owner frees). */
+  int has_loop, loop_width;
+  long n_loop;
+  double *loop, *loop_series;
 } tpjb_io_transient_thermal_checkpoint;
 
 /* Write k and the series' rows (its n; with k->n_parts > 0 every

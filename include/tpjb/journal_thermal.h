@@ -156,6 +156,18 @@ void tpjb_journal_morton_measure(const tpjb_journal_morton *m, const double *y,
  * with d/dt = 0), its dT and phase. */
 int tpjb_journal_morton_steady(tpjb_journal_morton *m, double *dT, double *phase,
                                tpjb_ctx *ctx);
+/* What a window carries to the next (thermal_transient.md §12 "Segments
+ * and resume"): the last window's end state (its warm start), the film's
+ * fields of the last two samples and their step, the last state with
+ * its counters. _save writes it to v when cap is enough and returns its
+ * size (values; v NULL: the size only). _restore reads it back into m
+ * (created on the same case, its next window then continues as m's
+ * would have, bit for bit) and returns the values read; TPJB_ERR_INPUT
+ * when they do not fit (the next window refuses a state of another
+ * mesh). */
+long tpjb_journal_morton_save(const tpjb_journal_morton *m, double *v, long cap);
+long tpjb_journal_morton_restore(tpjb_journal_morton *m, const double *v, long n,
+                                 tpjb_ctx *ctx);
 
 #ifdef __cplusplus
 }

@@ -242,6 +242,77 @@ int tpjb__morton_loop_step(void *user, tpjb_bearing *bu, double t, double dt_eff
   return TPJB_SUCCESS;
 }
 
+/* ---- the state between steps (the checkpoint) -------------------------
+ * Layout: version, nb, n_resp; per bearing the outputs T[2], dT, phase,
+ * bow, bow_phase, orbit[2]; resp[n_resp]; per bearing mj and the length
+ * of its window's state, then that state. */
+#define LOOP_STATE_VERSION 1.0
+#define OUT_PER_BEARING 8
+
+long tpjb__morton_loop_save(const tpjb__morton_loop *l, double *v, long cap) {
+  if (!l) return 0;
+  long n = 3 + (long)OUT_PER_BEARING * l->nb + l->n_resp;
+  for (int b = 0; b < l->nb; b++) n += 2 + tpjb_journal_morton_save(l->jm[b], NULL, 0);
+  if (!v || cap < n) return n;
+  long k = 0;
+  v[k++] = LOOP_STATE_VERSION;
+  v[k++] = l->nb;
+  v[k++] = l->n_resp;
+  const tpjb__morton_loop_out *o = &l->out;
+  for (int b = 0; b < l->nb; b++) {
+    const double q[OUT_PER_BEARING] = {o->T[b][0], o->T[b][1], o->dT[b],       o->phase[b],
+                                       o->bow[b],  o->bow_phase[b], o->orbit[b][0],
+                                       o->orbit[b][1]};
+    memcpy(v + k, q, sizeof q);
+    k += OUT_PER_BEARING;
+  }
+  for (int j = 0; j < l->n_resp; j++) v[k++] = o->resp[j];
+  for (int b = 0; b < l->nb; b++) {
+    const long m = tpjb_journal_morton_save(l->jm[b], NULL, 0);
+    v[k++] = l->mj[b];
+    v[k++] = (double)m;
+    tpjb_journal_morton_save(l->jm[b], v + k, m);
+    k += m;
+  }
+  return k;
+}
+
+int tpjb__morton_loop_restore(tpjb__morton_loop *l, const double *v, long n, tpjb_ctx *ctx) {
+  if (!l || !v) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "morton loop: NULL argument");
+  const long head = 3 + (long)OUT_PER_BEARING * l->nb + l->n_resp;
+  if (n < head || v[0] != LOOP_STATE_VERSION || v[1] != l->nb || v[2] != l->n_resp)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "morton loop: a saved state of %ld values for another loop (%d "
+                      "bearings, %d response nodes)",
+                      n, l->nb, l->n_resp);
+  long k = 3;
+  tpjb__morton_loop_out *o = &l->out;
+  for (int b = 0; b < l->nb; b++, k += OUT_PER_BEARING) {
+    const double *q = v + k;
+    o->T[b][0] = q[0], o->T[b][1] = q[1], o->dT[b] = q[2], o->phase[b] = q[3];
+    o->bow[b] = q[4], o->bow_phase[b] = q[5], o->orbit[b][0] = q[6], o->orbit[b][1] = q[7];
+  }
+  for (int j = 0; j < l->n_resp; j++) o->resp[j] = v[k++];
+  for (int b = 0; b < l->nb; b++) {
+    if (k + 2 > n || !(v[k + 1] >= 0.0) || v[k + 1] > (double)(n - k - 2))
+      return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "morton loop: a truncated saved state");
+    l->mj[b] = v[k];
+    const long m = (long)v[k + 1];
+    k += 2;
+    const long got = tpjb_journal_morton_restore(l->jm[b], v + k, m, ctx);
+    if (got < 0) return (int)got;
+    if (got != m)
+      return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                        "morton loop: bearing %d's window state of %ld values, %ld read", b + 1,
+                        m, got);
+    k += m;
+  }
+  if (k != n)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "morton loop: %ld values after the saved state",
+                      n - k);
+  return TPJB_SUCCESS;
+}
+
 /* ---- the journal's n = 1 time constant ------------------------------- */
 
 static double robin(double x, double Bi) { /* x J1'(x) + Bi J1(x) */

@@ -57,6 +57,18 @@ int tpjb__morton_loop_steady(tpjb__morton_loop *l, int b, double *dT, double *ph
                              tpjb_ctx *ctx);
 double tpjb__morton_loop_plane(const tpjb__morton_loop *l); /* m */
 
+/* The loop's state between thermal steps, for the checkpoint
+ * (thermal_transient.md §12 "Segments and resume"): the windows' journal
+ * masses, each bearing's window state (tpjb_journal_morton_save: its warm
+ * start, the film's fields, its counters) and the last step's outputs.
+ * The n = 1 states and the bow's old state are the stepped y's, not
+ * here. _save: the size (values) and, when cap is enough, v; _restore:
+ * into a loop created with the same arguments (on a new rotor), whose
+ * next step is then the saved loop's, bit for bit; TPJB_ERR_INPUT when v
+ * does not fit. */
+long tpjb__morton_loop_save(const tpjb__morton_loop *l, double *v, long cap);
+int tpjb__morton_loop_restore(tpjb__morton_loop *l, const double *v, long n, tpjb_ctx *ctx);
+
 /* The n = 1 time constant of the journal (s): R^2 / (l^2 a), l the first
  * root of l J1'(l) + Bi J1(l) = 0, Bi = H R / k (TT9's slowest mode). */
 double tpjb__morton_time_constant(double R, double k, double rho_c, double H);

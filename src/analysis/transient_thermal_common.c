@@ -140,6 +140,10 @@ unsigned long long tpjb__thermal_hash_section(unsigned long long h, const tpjb_i
                    th->rotating.unbalance, th->rotating.unbalance_phase,
                    th->rotating.revolutions, th->rotating.phases, th->rotating.cells);
   h = tpjb_io_hash(h, buf, (size_t)n);
+  if (th->rotating.on) { /* a rotor case's loop: the bow fed back or not (§12) */
+    n = snprintf(buf, sizeof buf, "morton_feedback %d", th->rotating.morton_feedback);
+    h = tpjb_io_hash(h, buf, (size_t)n);
+  }
   for (int k = 0; k < t->n_speed; k++) {
     n = snprintf(buf, sizeof buf, "%a %a", t->speed_t[k], t->speed[k]);
     h = tpjb_io_hash(h, buf, (size_t)n);

@@ -13,7 +13,11 @@
  * in segments of transient.checkpoint_interval as the bearing case's
  * run (§4 "Runs in segments"): each segment a new rotor from the
  * stepping state of all bearings, which DIR/checkpoint holds with every
- * bearing's series, so that --resume takes the same steps. */
+ * bearing's series, so that --resume takes the same steps. With the
+ * rotating journals (§12) each segment also a new Morton loop on the new
+ * rotor, restored from the loop's state at the last segment's end
+ * (tpjb__morton_loop_save, the checkpoint's morton record with the
+ * loop's series), the path of --resume. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -96,6 +100,8 @@ void tpjb_analysis_transient_thermal_rotor_destroy(tpjb_analysis_transient_therm
     free(a->Tv[i]);
   }
   free(a->resp);
+  free(a->ck.loop);
+  free(a->ck.loop_series);
   tpjb__morton_loop_destroy(&a->loop);
   tpjb_rotor_destroy(&a->r);
   tpjb_thermal_transient_state_free(&a->cur);
@@ -136,28 +142,93 @@ static void row(run *a, int i, const tpjb_thermal_transient_sample *smp) {
   if (smp->res) a->final[i].supply = smp->res->supply; /* n = 0 without a plant */
 }
 
+/* The loop's arrays as long as the series' (grown with them, doubling). */
+static int loop_room(run *a) {
+  if (a->s[0].cap <= a->cap) return 0;
+  const long cap = a->s[0].cap;
+  const int nr = a->morton.n_response > 0 ? a->morton.n_response : 1;
+  double *q = realloc(a->resp, sizeof(double) * (size_t)cap * (size_t)nr);
+  if (!q) return TPJB_ERROR(a->ctx, TPJB_ERR_NOMEM, "transient: out of memory");
+  a->resp = q;
+  for (int i = 0; i < a->nb; i++) {
+    double **pp[2] = {&a->bow[i], &a->Tv[i]};
+    for (int j = 0; j < 2; j++) {
+      q = realloc(*pp[j], sizeof(double) * 2 * (size_t)cap);
+      if (!q) return TPJB_ERROR(a->ctx, TPJB_ERR_NOMEM, "transient: out of memory");
+      *pp[j] = q;
+    }
+    a->s[i].bow_unbalance = a->bow[i];
+  }
+  a->s[0].response_1x = a->resp;
+  a->cap = cap;
+  return 0;
+}
+
+/* The loop's series of the checkpoint (its morton record): per row each
+ * bearing's bow (kg m, rad) and T~ (K), then the rotor's 1x amplitudes;
+ * into a->ck (to_ck) for the series' rows, else back from it. */
+static int loop_width(const run *a) { return 4 * a->nb + a->morton.n_response; }
+static int loop_series_copy(run *a, int to_ck) {
+  const long rows = a->s[0].n;
+  const int w = loop_width(a), nr = a->morton.n_response;
+  if (to_ck) {
+    double *q = realloc(a->ck.loop_series, sizeof(double) * ((size_t)rows * (size_t)w + 1));
+    if (!q) return TPJB_ERROR(a->ctx, TPJB_ERR_NOMEM, "transient: out of memory");
+    a->ck.loop_series = q;
+  } else {
+    int st = loop_room(a);
+    if (st < 0) return st;
+  }
+  for (long k = 0; k < rows; k++) {
+    double *v = a->ck.loop_series + k * w;
+    for (int i = 0; i < a->nb; i++) {
+      double *x[4] = {&a->bow[i][2 * k], &a->bow[i][2 * k + 1], &a->Tv[i][2 * k],
+                      &a->Tv[i][2 * k + 1]};
+      for (int j = 0; j < 4; j++) {
+        if (to_ck) v[4 * i + j] = *x[j];
+        else *x[j] = v[4 * i + j];
+      }
+    }
+    for (int j = 0; j < nr; j++) {
+      if (to_ck) v[4 * a->nb + j] = a->resp[k * nr + j];
+      else a->resp[k * nr + j] = v[4 * a->nb + j];
+    }
+  }
+  a->ck.has_loop = 1;
+  a->ck.loop_width = w;
+  return 0;
+}
+
+/* The loop's state between steps into a->ck.loop (a segment's end). */
+static int loop_save(run *a) {
+  const long n = tpjb__morton_loop_save(a->loop, NULL, 0);
+  double *q = realloc(a->ck.loop, sizeof(double) * ((size_t)n + 1));
+  if (!q) return TPJB_ERROR(a->ctx, TPJB_ERR_NOMEM, "transient: out of memory");
+  a->ck.loop = q;
+  a->ck.n_loop = tpjb__morton_loop_save(a->loop, q, n);
+  return 0;
+}
+
+/* The loop on the run's (current) rotor, its state a->ck.loop when
+ * there is one (a segment's start; the cold start: a new loop). */
+static int loop_build(run *a, tpjb_thermal_transient_params *p) {
+  tpjb__morton_loop_destroy(&a->loop);
+  const tpjb_io_rotor_analysis *an = &a->rc->analysis;
+  int st = tpjb__morton_loop_create(a->r, a->nb, a->support, &an->morton,
+                                    &a->t.thermal.rotating, a->morton.feedback,
+                                    a->morton.n_response, a->resp_at, a->ctx, &a->loop);
+  if (st < 0) return st;
+  p->extra_user = a->loop;
+  if (a->ck.n_loop > 0) st = tpjb__morton_loop_restore(a->loop, a->ck.loop, a->ck.n_loop, a->ctx);
+  return st;
+}
+
 /* The loop's row k (thermal_transient.md §12): each bearing's dT, phase,
  * window, bow and T~, the rotor's 1x amplitude (zero at the cold start). */
 static int loop_row(run *a, int n, const tpjb_thermal_transient_sample *smp) {
   const long k = a->s[0].n;
-  if (k >= a->cap) { /* grown with the series (doubling) */
-    const long cap = a->s[0].cap;
-    const int nr = a->morton.n_response > 0 ? a->morton.n_response : 1;
-    double *q = realloc(a->resp, sizeof(double) * (size_t)cap * (size_t)nr);
-    if (!q) return TPJB_ERROR(a->ctx, TPJB_ERR_NOMEM, "transient: out of memory");
-    a->resp = q;
-    for (int i = 0; i < n; i++) {
-      double **pp[2] = {&a->bow[i], &a->Tv[i]};
-      for (int j = 0; j < 2; j++) {
-        q = realloc(*pp[j], sizeof(double) * 2 * (size_t)cap);
-        if (!q) return TPJB_ERROR(a->ctx, TPJB_ERR_NOMEM, "transient: out of memory");
-        *pp[j] = q;
-      }
-      a->s[i].bow_unbalance = a->bow[i];
-    }
-    a->s[0].response_1x = a->resp;
-    a->cap = cap;
-  }
+  int st = loop_room(a);
+  if (st < 0) return st;
   const tpjb__morton_loop_out *lo = tpjb__morton_loop_last(a->loop);
   const int on = smp[0].extra != NULL, d = tpjb_rotor_get_params(a->r)->direction >= 0 ? 1 : -1;
   for (int i = 0; i < n; i++) {
@@ -202,6 +273,8 @@ static int on_step(int n, const tpjb_thermal_transient_sample *smp, void *user) 
     a->ck.t = 0.0;
     a->ck.n_parts = n;
     for (int i = 0; i < n; i++) a->ck.part_ny[i] = 0, a->ck.part_balance[i] = 0.0;
+    a->ck.n_loop = 0; /* the loop's record: its one row, no state */
+    if (a->loop && (a->status = loop_series_copy(a, 1)) < 0) return 1;
     if ((a->status = tpjb_io_transient_thermal_checkpoint_write(a->rq.dir, &a->ck, &a->s[0],
                                                                 a->ctx)) < 0)
       return 1;
@@ -238,6 +311,20 @@ static void case_hash(run *a, char out[17]) {
   if (tm) h = tpjb_io_hash(h, tm, sizeof(double) * (size_t)nd * (size_t)nd);
   if (tk) h = tpjb_io_hash(h, tk, sizeof(double) * (size_t)nd * (size_t)nd);
   h = tpjb__thermal_hash_section(h, &a->t);
+  if (a->t.thermal.rotating.on) { /* what the loop of §12 takes besides */
+    const tpjb_io_morton *mo = &a->rc->analysis.morton;
+    int n = snprintf(buf, sizeof buf, "morton %a %a %a %d %d %d", mo->alpha, mo->plane,
+                     mo->revolutions, mo->phases, mo->cells, a->morton.n_response);
+    h = tpjb_io_hash(h, buf, (size_t)n);
+    for (int k = 0; k < p->n_unbalance; k++) {
+      n = snprintf(buf, sizeof buf, "%a %a %a", p->unbalance[k].at, p->unbalance[k].amount,
+                   p->unbalance[k].phase);
+      h = tpjb_io_hash(h, buf, (size_t)n);
+    }
+    h = tpjb_io_hash(h, a->resp_at, sizeof(double) * (size_t)a->morton.n_response);
+    const double *tg = tpjb_rotor_matrix(a->r, TPJB_ROTOR_G);
+    if (tg) h = tpjb_io_hash(h, tg, sizeof(double) * (size_t)nd * (size_t)nd);
+  }
   snprintf(out, 17, "%016llx", h);
 }
 
@@ -287,6 +374,7 @@ static int state_copy(run *a, int to_ck) {
 static int checkpoint(run *a) {
   int st = state_copy(a, 1);
   if (st < 0) return st;
+  if (a->loop && (st = loop_series_copy(a, 1)) < 0) return st; /* its state: loop_save */
   st = tpjb_io_transient_thermal_checkpoint_write(a->rq.dir, &a->ck, &a->s[0], a->ctx);
   if (st < 0) return st;
   if ((st = tpjb_io_write_transient_thermal_h5(a->rq.dir, &a->s[0], a->ctx)) < 0) return st;
@@ -299,6 +387,8 @@ static int resume(run *a, int *have_state) {
   char hash[17];
   memcpy(hash, a->ck.case_hash, sizeof hash); /* this run's */
   tpjb_io_transient_thermal_checkpoint *k = &a->ck;
+  k->has_loop = a->loop != NULL; /* the morton record expected, of this width */
+  k->loop_width = a->loop ? loop_width(a) : 0;
   int st = tpjb_io_transient_thermal_checkpoint_read(a->rq.dir, k, &a->s[0], a->ctx);
   if (st < 0) return st;
   if (strcmp(k->case_hash, hash) || k->n_parts != a->nb)
@@ -309,10 +399,18 @@ static int resume(run *a, int *have_state) {
   a->ck_rows = a->s[0].n;
   if (k->n_hist < 0) { /* the cold start: from the beginning */
     for (int i = 0; i < a->nb; i++) a->s[i].n = 0;
+    k->n_loop = 0;
     *have_state = 0;
     return TPJB_SUCCESS;
   }
   if ((st = state_copy(a, 0)) < 0) return st;
+  if (a->loop && !(k->n_loop > 0))
+    return TPJB_ERROR(a->ctx, TPJB_ERR_INPUT,
+                      "%s/checkpoint: a stepping state without the Morton loop's: run it "
+                      "without --resume",
+                      a->rq.dir);
+  /* the loop's series; its state restored on the segment's rotor */
+  if (a->loop && (st = loop_series_copy(a, 0)) < 0) return st;
   *have_state = 1;
   return TPJB_SUCCESS;
 }
@@ -327,11 +425,6 @@ int tpjb_analysis_transient_thermal_rotor_run(const tpjb_io_rotor_case *rc,
   if (rq->resume && !rq->dir)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "transient.thermal: --resume needs the run's folder");
-  if (rq->resume && t->thermal.rotating.on)
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
-                      "transient.thermal.rotating_journal: no checkpoints with the "
-                      "rotating journals of a rotor case yet (--resume): run it again "
-                      "from the start");
   run *a = calloc(1, sizeof *a);
   if (!a) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "transient: out of memory");
   *out = a;
@@ -426,9 +519,9 @@ int tpjb_analysis_transient_thermal_rotor_run(const tpjb_io_rotor_case *rc,
     memcpy(a->lay.bearing[i], a->names[i], sizeof a->names[i]);
     a->lay.n_pads[i] = a->s[i].n_pads;
   }
-  /* the segments; one with the rotating journals (the loop holds the
-   * rotor and its window states, not in the checkpoint) */
-  a->interval = th->rotating.on ? INFINITY : tpjb__thermal_interval(t);
+  /* the segments (with the rotating journals each a new loop from the
+   * last one's state, §12) */
+  a->interval = tpjb__thermal_interval(t);
   case_hash(a, a->ck.case_hash);
   int have_state = 0;
   if (rq->resume && (st = resume(a, &have_state)) < 0) return st;
@@ -437,8 +530,9 @@ int tpjb_analysis_transient_thermal_rotor_run(const tpjb_io_rotor_case *rc,
   tpjb_thermal_transient_stats ts;
   memset(&ts, 0, sizeof ts);
   int built = t0 == 0.0; /* the rotor built above is the first segment's */
-  for (;;) { /* the segments, each on a new rotor */
+  for (;;) { /* the segments, each on a new rotor (and loop) */
     if (!built && (st = build(a, t0)) < 0) break;
+    if (!built && a->loop && (st = loop_build(a, &p)) < 0) break;
     built = 0;
     p.start = have_state ? &a->cur : NULL;
     p.end = &a->cur;
@@ -446,6 +540,7 @@ int tpjb_analysis_transient_thermal_rotor_run(const tpjb_io_rotor_case *rc,
     st = tpjb_thermal_set_run(a->nb, a->b, solve_rotor, a, Cj, &p, on_step, a, &ts, ctx);
     if (st < 0 || a->status < 0 || !a->seg_end) break;
     have_state = 1;
+    if (a->loop && (st = loop_save(a)) < 0) break;
     if (rq->dir && (st = checkpoint(a)) < 0) break;
     t0 = a->cur.t;
     a->t_next = t0 + a->interval;
@@ -453,12 +548,15 @@ int tpjb_analysis_transient_thermal_rotor_run(const tpjb_io_rotor_case *rc,
   if (a->status < 0) st = a->status;
   const int stopped = st >= 0 && rq->stop && *rq->stop && a->s[0].n > 0 &&
                       a->s[0].time[a->s[0].n - 1] < t->duration * (1.0 - 1e-12);
-  /* stopped: the files stay at the last checkpoint (its rows) */
-  /* (with the rotating journals there is no checkpoint to resume from:
-   * every row stays) */
-  const int to_ck = stopped && rq->dir && a->ck_rows > 0 && !a->loop;
+  /* stopped: the files stay at the last checkpoint (its rows; the
+   * loop's end values its state's there) */
+  const int to_ck = stopped && rq->dir && a->ck_rows > 0;
   if (to_ck)
     for (int i = 0; i < a->nb; i++) a->s[i].n = a->ck_rows;
+  if (to_ck && a->loop && a->ck.n_loop > 0 && a->ck_rows > 1) {
+    int sr = tpjb__morton_loop_restore(a->loop, a->ck.loop, a->ck.n_loop, ctx);
+    if (sr < 0 && st >= 0) st = sr;
+  }
   if (to_ck && a->has_sump) a->ss.n = a->ck_rows;
   const long ns = a->s[0].n;
   if (a->has_sump) tpjb_io_transient_sump_doc_of(&a->sd, &a->ss, a->s[0].time);
@@ -482,6 +580,11 @@ int tpjb_analysis_transient_thermal_rotor_run(const tpjb_io_rotor_case *rc,
       tpjb_io_transient_thermal_doc *d = &a->th[i];
       d->windows = ms->windows;
       d->mech_steps = ms->mech_steps;
+      /* the last row's (as loop_row; after a stop the checkpoint's) */
+      d->journal_dT = lo->dT[i];
+      d->journal_phase = lo->phase[i];
+      d->window_error = ms->window_error;
+      d->orbit_amplitude = ms->orbit_amplitude;
       const tpjb_case *bc = tpjb_bearing_case(a->b[i]);
       mo->time_constant[i] = tpjb__morton_time_constant(
           bc->bearing.R, bc->tehd.journal.k, bc->tehd.journal.rho * bc->tehd.journal.c, ms->H);

@@ -15,7 +15,10 @@
 #include "output_impl.h"
 
 #define N_SCALARS TPJB__THERMAL_SERIES_SCALARS
-#define MAGIC "tpjb thermal transient checkpoint 1"
+/* the first line: MAGIC and the format's version (1: before the Morton
+ * loop's record; 2: with it, read back with or without) */
+#define MAGIC "tpjb thermal transient checkpoint "
+#define VERSION 2
 
 /* The series' columns in the file's order: the scalars (the last three
  * per pad), the pads' storage, the rotating journal's five (the last two
@@ -51,7 +54,13 @@ int tpjb_io_transient_thermal_checkpoint_write(
   size_t size = 0;
   FILE *f = open_memstream(&text, &size);
   if (!f) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "thermal checkpoint: out of memory");
-  fprintf(f, "%s\ncase_hash %s\n", MAGIC, k->case_hash);
+  if (k->has_loop && (k->loop_width < 1 || k->n_loop < 0 || (k->n_loop > 0 && !k->loop) ||
+                      !k->loop_series)) {
+    fclose(f);
+    free(text);
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "thermal checkpoint: invalid Morton loop state");
+  }
+  fprintf(f, "%s%d\ncase_hash %s\n", MAGIC, VERSION, k->case_hash);
   fprintf(f, "step %a %a %a %a %d\n", k->t, k->dt, k->h1, k->h2, k->n_hist);
   fprintf(f, "counts %ld %ld %ld %ld %ld\n", k->steps, k->rejected, k->static_iterations,
           k->windows, k->mech_steps);
@@ -79,6 +88,11 @@ int tpjb_io_transient_thermal_checkpoint_write(
     for (int c = 0; c < TPJB_IO_SUMP_COLUMNS; c++)
       put(f, *tpjb_io_transient_sump_column(s->sump, c), (size_t)s->n);
   }
+  if (k->has_loop) { /* the Morton loop's series and state (format 2) */
+    fprintf(f, "morton %d %ld %ld\n", k->loop_width, s->n, k->n_loop);
+    put(f, k->loop_series, (size_t)s->n * (size_t)k->loop_width);
+    put(f, k->loop, (size_t)k->n_loop);
+  }
   fprintf(f, "end\n");
   if (fclose(f) != 0 || !text) {
     free(text);
@@ -103,13 +117,24 @@ int tpjb_io_transient_thermal_checkpoint_read(const char *dir,
                                               tpjb_ctx *ctx) {
   char path[1200], line[128];
   snprintf(path, sizeof path, "%s/checkpoint", dir);
-  double *y = k->y;
+  double *y = k->y, *lp = k->loop, *ls = k->loop_series;
+  const int want_loop = k->has_loop, width = k->loop_width;
   memset(k, 0, sizeof *k);
-  k->y = y;
+  k->y = y, k->loop = lp, k->loop_series = ls;
+  k->has_loop = want_loop, k->loop_width = width;
   FILE *f = fopen(path, "r");
   if (!f)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: no checkpoint to resume from", path);
   int bad = !fgets(line, sizeof line, f) || strncmp(line, MAGIC, strlen(MAGIC));
+  int version = 0;
+  if (!bad && (sscanf(line + strlen(MAGIC), "%d", &version) != 1 || version < 1 ||
+               version > VERSION)) {
+    fclose(f);
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s: thermal checkpoint format %d (this tpjb reads 1 to %d): run it "
+                      "without --resume",
+                      path, version, VERSION);
+  }
   if (bad) {
     fclose(f);
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
@@ -183,8 +208,47 @@ int tpjb_io_transient_thermal_checkpoint_read(const char *dir,
   } else if (!bad && !st && s->sump) {
     bad = 1; /* a tank's run needs its series */
   }
+  int no_loop = 0;
+  if (!bad && !st && !strcmp(line, "morton")) { /* the Morton loop (format 2) */
+    long lr = 0, nl = 0;
+    int lw = 0;
+    if (!want_loop) {
+      fclose(f);
+      for (q = s; q; q = (tpjb_io_transient_thermal_series *)q->next) q->n = 0;
+      if (s->sump) s->sump->n = 0;
+      return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                        "%s: written for another case or transient section (with the "
+                        "Morton loop of transient.thermal.rotating_journal): run it "
+                        "without --resume",
+                        path);
+    }
+    bad = version < 2 || fscanf(f, " %d %ld %ld", &lw, &lr, &nl) != 3 ||
+          lw != width || lr != rows || nl < 0 || nl > 100000000L;
+    if (!bad) {
+      double *q1 = realloc(k->loop_series, sizeof(double) * ((size_t)lr * (size_t)lw + 1));
+      if (q1) k->loop_series = q1;
+      double *q2 = realloc(k->loop, sizeof(double) * ((size_t)nl + 1));
+      if (q2) k->loop = q2;
+      if (!q1 || !q2) st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "thermal checkpoint: out of memory");
+      if (!st)
+        bad = get(f, k->loop_series, (size_t)lr * (size_t)lw) || get(f, k->loop, (size_t)nl);
+      k->n_loop = nl;
+    }
+    if (!bad && !st) bad = fscanf(f, " %7s", line) != 1;
+  } else if (!bad && !st && want_loop) {
+    no_loop = 1; /* a run without the loop's record: its state is not there */
+  }
   if (!bad && !st) bad = strcmp(line, "end");
   fclose(f);
+  if (!bad && !st && no_loop) {
+    for (q = s; q; q = (tpjb_io_transient_thermal_series *)q->next) q->n = 0;
+    if (s->sump) s->sump->n = 0;
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s: no state of the Morton loop (written by a run without "
+                      "transient.thermal.rotating_journal, or in format %d, before "
+                      "it had one): run it without --resume",
+                      path, version);
+  }
   if (st || bad) {
     for (q = s; q; q = (tpjb_io_transient_thermal_series *)q->next) q->n = 0;
     if (s->sump) s->sump->n = 0;

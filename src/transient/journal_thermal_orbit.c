@@ -34,6 +34,9 @@ struct tpjb_journal_morton {
   double *Fa[TPJB_MAX_PADS], *Fb[TPJB_MAX_PADS], *Fn[TPJB_MAX_PADS], *Fe[TPJB_MAX_PADS];
   double t_prev, dt_prev;
   double bal[4];         /* film balance sums over the last revolution */
+  int restored;          /* 1: the carried state came from
+                            tpjb_journal_morton_restore (its sizes must
+                            fit the next window's) */
 };
 
 void tpjb_journal_morton_params_default(tpjb_journal_morton_params *p) {
@@ -274,6 +277,10 @@ static int film_fields(tpjb_journal_morton *m, tpjb_bearing *b, tpjb_ctx *ctx) {
     fresh |= n != m->fsz[i] || !m->Fa[i];
   }
   if (!fresh) return 0;
+  if (m->restored && m->np > 0)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "rotating journal: the restored film fields do not fit the "
+                      "bearing's pads (another case's state)");
   m->np = 0;
   for (int i = 0; i < np; i++) {
     size_t n = 0;
@@ -308,6 +315,13 @@ int tpjb_journal_morton_step(void *user, tpjb_bearing *b, double t, double dt_ef
   int st = tpjb_transient_create(S, NULL, &m->p.tp, ctx, &tr);
   if (st < 0) return st;
   const int n = tpjb_transient_n_state(tr);
+  if (m->restored && m->x_end && m->n_x != n) {
+    tpjb_transient_destroy(&tr);
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "rotating journal: a restored window state of %d values, the "
+                      "bearing's window has %d (another case's state)",
+                      m->n_x, n);
+  }
   if (!m->x_end || m->n_x != n) {
     free(m->x_end);
     free(m->v_end);
@@ -349,6 +363,7 @@ int tpjb_journal_morton_step(void *user, tpjb_bearing *b, double t, double dt_ef
                       "revolutions (expected %d)",
                       m->nacc[0], m->nacc[1], M);
   m->s.windows++;
+  m->restored = 0;
   tpjb_journal_morton_state *s = &m->s;
   s->Q0 = m->acc[0][0] / M;
   s->Q1[0] = m->acc[0][1] / M;
@@ -385,4 +400,137 @@ int tpjb_journal_morton_steady(tpjb_journal_morton *m, double *dT, double *phase
   if (st < 0) return st;
   tpjb_journal_morton_measure(m, m->ytmp, dT, phase);
   return TPJB_SUCCESS;
+}
+
+/* ---- the carried state, for a checkpoint (thermal_transient.md §12) ---
+ * Layout: version, cells, n_x, np, fsz[np], hist, dt_prev, t_prev, the
+ * last state's 22 values (STATE_FIELDS), x_end[n_x], v_end[n_x], per pad
+ * Fa[fsz], Fb[fsz] (the fields of the last two film samples; Fn and Fe
+ * are the step's scratch). */
+#define MORTON_STATE_VERSION 1.0
+#define STATE_FIELDS(X)                                                                  \
+  X(Q1[0]) X(Q1[1]) X(Q0) X(H) X(Q1_prev[0]) X(Q1_prev[1]) X(window_error) X(vib[0])       \
+  X(vib[1]) X(orbit_amplitude) X(T1[0]) X(T1[1]) X(dT) X(phase) X(film_dissipation)       \
+  X(film_heat_out) X(film_heat_journal) X(film_heat_stored) X(film_closure)
+
+long tpjb_journal_morton_save(const tpjb_journal_morton *m, double *v, long cap) {
+  if (!m) return 0;
+  long n = 4 + m->np + 3 + 22 + 2 * (long)m->n_x;
+  for (int i = 0; i < m->np; i++) n += 2 * (long)m->fsz[i];
+  if (!v || cap < n) return n;
+  long k = 0;
+  v[k++] = MORTON_STATE_VERSION;
+  v[k++] = m->nr;
+  v[k++] = m->n_x;
+  v[k++] = m->np;
+  for (int i = 0; i < m->np; i++) v[k++] = (double)m->fsz[i];
+  v[k++] = m->hist;
+  v[k++] = m->dt_prev;
+  v[k++] = m->t_prev;
+#define PUT(f) v[k++] = m->s.f;
+  STATE_FIELDS(PUT)
+#undef PUT
+  v[k++] = (double)m->s.windows;
+  v[k++] = (double)m->s.mech_steps;
+  v[k++] = (double)m->s.flux_solves;
+  if (m->n_x > 0) {
+    memcpy(v + k, m->x_end, sizeof(double) * (size_t)m->n_x);
+    memcpy(v + k + m->n_x, m->v_end, sizeof(double) * (size_t)m->n_x);
+    k += 2 * m->n_x;
+  }
+  for (int i = 0; i < m->np; i++) {
+    memcpy(v + k, m->Fa[i], sizeof(double) * m->fsz[i]);
+    memcpy(v + k + (long)m->fsz[i], m->Fb[i], sizeof(double) * m->fsz[i]);
+    k += 2 * (long)m->fsz[i];
+  }
+  return k;
+}
+
+/* a count stored as a double: an integer in [lo, hi] */
+static int count_of(double x, long lo, long hi, long *out) {
+  if (!(x >= (double)lo && x <= (double)hi) || x != floor(x)) return -1;
+  *out = (long)x;
+  return 0;
+}
+
+long tpjb_journal_morton_restore(tpjb_journal_morton *m, const double *v, long n,
+                                 tpjb_ctx *ctx) {
+  if (!m || !v)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotating journal: NULL argument");
+  long nr = 0, nx = 0, np = 0, hist = 0, fsz[TPJB_MAX_PADS] = {0};
+  int bad = n < 4 || v[0] != MORTON_STATE_VERSION || count_of(v[1], 0, 100000, &nr) ||
+            nr != m->nr || count_of(v[2], 0, 100000000L, &nx) ||
+            count_of(v[3], 0, TPJB_MAX_PADS, &np) || n < 4 + np + 3 + 22;
+  long need = 4 + np + 3 + 22 + 2 * nx;
+  for (int i = 0; !bad && i < np; i++) {
+    bad = count_of(v[4 + i], 1, 100000000L, &fsz[i]);
+    need += 2 * fsz[i];
+  }
+  if (!bad) bad = n < need || count_of(v[4 + np], 0, 2, &hist);
+  if (bad)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "rotating journal: a saved state of %ld values that does not fit "
+                      "(%d cells)",
+                      n, m->nr);
+  /* the room first, then the values (a failed allocation leaves m as
+   * created) */
+  double *x = NULL, *xv = NULL, *F[2][TPJB_MAX_PADS] = {{0}}, *G[2][TPJB_MAX_PADS] = {{0}};
+  int nomem = 0;
+  if (nx > 0) {
+    x = malloc(sizeof(double) * (size_t)nx);
+    xv = malloc(sizeof(double) * (size_t)nx);
+    nomem |= !x || !xv;
+  }
+  for (int i = 0; i < np; i++)
+    for (int j = 0; j < 2; j++) {
+      F[j][i] = malloc(sizeof(double) * (size_t)fsz[i]);
+      G[j][i] = malloc(sizeof(double) * (size_t)fsz[i]);
+      nomem |= !F[j][i] || !G[j][i];
+    }
+  if (nomem) {
+    free(x);
+    free(xv);
+    for (int i = 0; i < np; i++)
+      for (int j = 0; j < 2; j++) free(F[j][i]), free(G[j][i]);
+    return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "rotating journal: out of memory");
+  }
+  free(m->x_end);
+  free(m->v_end);
+  for (int i = 0; i < TPJB_MAX_PADS; i++) {
+    free(m->Fa[i]), free(m->Fb[i]), free(m->Fn[i]), free(m->Fe[i]);
+    m->Fa[i] = m->Fb[i] = m->Fn[i] = m->Fe[i] = NULL;
+    m->fsz[i] = 0;
+  }
+  long k = 4 + np;
+  m->hist = (int)hist;
+  k++;
+  m->dt_prev = v[k++];
+  m->t_prev = v[k++];
+#define GET(f) m->s.f = v[k++];
+  STATE_FIELDS(GET)
+#undef GET
+  m->s.windows = (long)v[k++];
+  m->s.mech_steps = (long)v[k++];
+  m->s.flux_solves = (long)v[k++];
+  m->x_end = x;
+  m->v_end = xv;
+  m->n_x = (int)nx;
+  if (nx > 0) {
+    memcpy(x, v + k, sizeof(double) * (size_t)nx);
+    memcpy(xv, v + k + nx, sizeof(double) * (size_t)nx);
+    k += 2 * nx;
+  }
+  m->np = (int)np;
+  for (int i = 0; i < np; i++) {
+    m->fsz[i] = (size_t)fsz[i];
+    m->Fa[i] = F[0][i];
+    m->Fb[i] = F[1][i];
+    m->Fn[i] = G[0][i];
+    m->Fe[i] = G[1][i];
+    memcpy(m->Fa[i], v + k, sizeof(double) * m->fsz[i]);
+    memcpy(m->Fb[i], v + k + fsz[i], sizeof(double) * m->fsz[i]);
+    k += 2 * fsz[i];
+  }
+  m->restored = 1;
+  return k;
 }

@@ -67,6 +67,9 @@ if(HDF5_FOUND)
   # transient.thermal.rotating_journal: the journal's hot spot
   tpjb_cli_test(cli_transient_morton test_transient_morton_cli.py LABELS verify TIMEOUT 600
                 ARGS ${h5})
+  # the rotor case's Morton loop in time: segments, checkpoint and --resume
+  tpjb_cli_test(cli_transient_morton_resume test_transient_morton_resume_cli.py LABELS verify
+                TIMEOUT 900 ARGS ${h5})
 endif()
 tpjb_cli_test(cli_level1 test_level1_cli.sh LABELS unit)
 tpjb_cli_test(cli_envelope test_envelope_cli.sh LABELS unit TIMEOUT 600)

@@ -16,9 +16,10 @@ the supply plant), its first 3 s:
   * refusals (exit 2, located FILE:LINE:COL: key): an HD bearing on the
     rotor (rotor.bearings[1].case), a journal unbalance in
     transient.thermal.rotating_journal (the rotor's drives it), a
-    speed profile with the rotating journals; --resume with them (exit 2).
-    Speed profiles, segments and --resume without them:
-    cli_transient_thermal_rotor_profile;
+    speed profile with the rotating journals; --resume with them from a
+    folder without a checkpoint (exit 2). Speed profiles, segments and
+    --resume without them: cli_transient_thermal_rotor_profile; with
+    them: cli_transient_morton_resume;
   * the rotating journals (thermal_transient.md §12):
     transient.journal_temperature_difference per bearing, transient.morton,
     the last rows of journal_dT and bow_unbalance equal to the summary,
@@ -129,7 +130,8 @@ with tempfile.TemporaryDirectory() as tmp:
              r"profile\.yaml:\d+:\d+: transient\.speed: (a thermal transient of a rotor case runs "
              r"at one speed|the rotating journal \(transient\.thermal\.rotating_journal\) runs at "
              r"one speed)"),
-            ("--resume", [CASE, "-o", os.path.join(tmp, "r"), "--resume"], r"no checkpoints")):
+            ("--resume without a checkpoint", [CASE, "-o", os.path.join(tmp, "r"), "--resume"],
+             r"no checkpoint to resume from")):
         rr = subprocess.run([TPJB, "transient", *argv, *SETS], capture_output=True, text=True)
         check(rr.returncode == 2, "%s: exit %d: %s" % (what, rr.returncode, rr.stderr))
         check(re.search(pat, rr.stderr) is not None, "%s: %s" % (what, rr.stderr.strip()))
