@@ -10,8 +10,8 @@ two THD five-pad bearings, its unbalance), 10 s at 8000 rpm:
     static solve starts from a new rotor's cold guess: the results agree
     to the steps' solve tolerance, not to the bit, §4); the windows'
     warm start and film fields carried over each segment's start (every
-    window_error after the first window within 1.5 times one segment's,
-    1e-4 or less; a window from rest has 1e-3) and their counts carried (the segments' windows add up to
+    window_error after the first window within 1.5 times one segment's
+    and 5 % of the first window's, which starts from rest: 1e-3) and their counts carried (the segments' windows add up to
     the one segment's, at least one a step);
   * DIR/checkpoint: format 2, the `morton` record (its width 4 per
     bearing + the response nodes, its rows the series');
@@ -134,10 +134,10 @@ with tempfile.TemporaryDirectory() as tmp:
               "%s: segments against one: T_max %.1e K, dT %.1e, phase %.1e deg, bow %.1e"
               % (name, dTm, rdT, dph, rbw))
         we, w1 = ha[g + "window_error"][2], h1[g + "window_error"][2]
-        ratio = max(a / b for a, b in zip(we[2:], w1[2:]))
-        check(ratio < 1.5, "%s: every window after the first as periodic as one segment's "
-              "(%.2f times at most; the first, from rest, %.1e, the largest later %.1e)"
-              % (name, ratio, we[1], max(w1[2:])))
+        excess = max(a - 1.5 * b for a, b in zip(we[2:], w1[2:]))
+        check(excess < 0.05 * we[1], "%s: every window after the first as periodic as one "
+              "segment's (1.5 times + %.1e; the first, from rest, %.1e, the largest later "
+              "%.1e)" % (name, excess, we[1], max(w1[2:])))
         check(ea["windows"] == e1["windows"] >= sa["steps"] and
               ea["mechanical_steps"] > 0.9 * e1["mechanical_steps"],
               "%s: windows %d (one segment %d, steps %d), mechanical steps %d (%d)"

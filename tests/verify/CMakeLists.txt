@@ -66,6 +66,9 @@ tpjb_test(verify_morton_loop SOURCES verify_morton_loop.c LABELS verify DEPS tpj
 # speed against M9's single-mode rate; the verdict's fit
 tpjb_test(verify_morton_time SOURCES verify_morton_time.c LABELS verify slow DEPS tpjb)
 set_tests_properties(verify_morton_time PROPERTIES TIMEOUT 1500)
+# the loop's state between steps (segments, --resume): saved, restored on a
+# new rotor, the next step bit for bit; from rest it differs
+tpjb_test(verify_morton_state SOURCES verify_morton_state.c LABELS verify DEPS tpjb)
 tpjb_test(verify_transient_plant SOURCES verify_transient_plant.c LABELS verify DEPS tpjb_transient tpjb_input tpjb_sundials)
 # the expansion's blend in time (T17b): the smooth step and the chain's weights
 tpjb_test(verify_transient_blend SOURCES verify_transient_blend.c LABELS unit verify DEPS tpjb_transient tpjb_sundials m)
