@@ -1,9 +1,11 @@
 /* The thermal transient's DIR/checkpoint (src/output/
  * transient_thermal_checkpoint.c): the stepping state and a series of
  * every column (per-pad, two-value and NaN entries included) written and
- * read back bit for bit; the cold start's checkpoint (no state); a series
- * of another pad count, a truncated file and a mechanical run's JSON
- * checkpoint refused. */
+ * read back bit for bit; the cold start's checkpoint (no state); the
+ * Morton loop's record (format 2) bit for bit, refused at another width,
+ * by a run without the loop and missing for a run with it; format 1 read,
+ * a later format refused; a series of another pad count, a truncated file
+ * and a mechanical run's JSON checkpoint refused. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -103,6 +105,72 @@ int main(void) {
   CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &q, &r, ctx), TPJB_SUCCESS);
   CHECK(q.n_hist == -1 && q.ny == 0 && r.n == 1 && r.time[0] == s.time[0]);
   s.n = n_all;
+  /* the Morton loop's record (format 2): written, read back bit for bit */
+  {
+    const int W = 11;
+    const long NL = 777;
+    k.has_loop = 1;
+    k.loop_width = W;
+    k.n_loop = NL;
+    k.loop = malloc(sizeof(double) * NL);
+    k.loop_series = malloc(sizeof(double) * (size_t)rows * W);
+    for (long i = 0; i < NL; i++) k.loop[i] = cos((double)i) / 7.0;
+    for (long i = 0; i < rows * W; i++) k.loop_series[i] = i == 5 ? NAN : sin(0.1 * i) * 1e-5;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_write(dir, &k, &s, ctx), TPJB_SUCCESS);
+    tpjb_io_transient_thermal_checkpoint m;
+    memset(&m, 0, sizeof m);
+    m.has_loop = 1;
+    m.loop_width = W;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_SUCCESS);
+    CHECK(m.has_loop == 1 && m.loop_width == W && m.n_loop == NL && r.n == rows);
+    CHECK(m.loop && memcmp(m.loop, k.loop, sizeof(double) * NL) == 0);
+    CHECK(m.loop_series &&
+          memcmp(m.loop_series, k.loop_series, sizeof(double) * (size_t)rows * W) == 0);
+    /* another width: refused; a run without the loop: refused, named */
+    m.loop_width = W + 1;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_ERR_INPUT);
+    m.has_loop = 0;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_ERR_INPUT);
+    CHECK(strstr(tpjb_ctx_message(ctx), "another case or transient section") != NULL);
+    /* a run with the loop, a checkpoint without its record: refused */
+    k.has_loop = 0;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_write(dir, &k, &s, ctx), TPJB_SUCCESS);
+    m.has_loop = 1;
+    m.loop_width = W;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_ERR_INPUT);
+    CHECK(strstr(tpjb_ctx_message(ctx), "no state of the Morton loop") != NULL);
+    CHECK(r.n == 0);
+    /* the format's version: 1 read (no record), a later one refused */
+    char pth[256];
+    snprintf(pth, sizeof pth, "%s/checkpoint", dir);
+    FILE *g = fopen(pth, "r+");
+    CHECK(g != NULL);
+    if (g) {
+      CHECK(fseek(g, (long)strlen("tpjb thermal transient checkpoint "), SEEK_SET) == 0);
+      CHECK(fgetc(g) == '2');
+      fseek(g, (long)strlen("tpjb thermal transient checkpoint "), SEEK_SET);
+      fputc('1', g);
+      fclose(g);
+    }
+    m.has_loop = 0;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_SUCCESS);
+    CHECK(r.n == rows && m.t == k.t);
+    g = fopen(pth, "r+");
+    if (g) {
+      fseek(g, (long)strlen("tpjb thermal transient checkpoint "), SEEK_SET);
+      fputc('3', g);
+      fclose(g);
+    }
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_ERR_INPUT);
+    CHECK(strstr(tpjb_ctx_message(ctx), "format 3") != NULL);
+    free(k.loop);
+    free(k.loop_series);
+    k.loop = k.loop_series = NULL;
+    k.n_loop = 0;
+    free(m.loop);
+    free(m.loop_series);
+    free(m.y);
+  }
   /* another pad count: refused */
   CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_write(dir, &k, &s, ctx), TPJB_SUCCESS);
   r.n_pads = 5;
