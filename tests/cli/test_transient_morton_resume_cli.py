@@ -10,9 +10,10 @@ two THD five-pad bearings, its unbalance), 10 s at 8000 rpm:
     static solve starts from a new rotor's cold guess: the results agree
     to the steps' solve tolerance, not to the bit, §4); the windows'
     warm start and film fields carried over each segment's start (every
-    window_error after the first window within 1.5 times one segment's
-    and 5 % of the first window's, which starts from rest: 1e-3) and their counts carried (the segments' windows add up to
-    the one segment's, at least one a step);
+    window_error after the first window at most 1.5 times one segment's
+    plus 5 % of the first window's, which starts from rest: 1e-3) and
+    their counts carried (the segments' windows add up to the one
+    segment's, at least one a step);
   * DIR/checkpoint: format 2, the `morton` record (its width 4 per
     bearing + the response nodes, its rows the series');
   * SIGKILL after the first segment's checkpoint, then --resume:
