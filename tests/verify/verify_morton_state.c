@@ -121,6 +121,7 @@ int main(void) {
   }
   /* refusals */
   tpjb__morton_loop_destroy(&C.l);
+  tpjb_rotor_destroy(&C.r);
   CHECK(make(&C, rc, t, nb, sup, 2, resp_at, w) >= 0);
   CHECK_STATUS(tpjb__morton_loop_restore(C.l, v, n - 1, ctx), TPJB_ERR_INPUT);
   double *v3 = malloc(sizeof(double) * (size_t)(n + 1));
