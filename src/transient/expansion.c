@@ -31,13 +31,22 @@ void tpjb__tr_bearing_gather(tr_bearing *B, const double *z, const double *w) {
   }
 }
 
+static int bearing_solve_at(tpjb_transient *tr, int b, const double *z,
+                            double t, double W, int jac, tpjb_ctx *ctx);
+
 /* One exact solve of bearing b at (z, w, t) with the speed W (with
  * derivatives when jac); z is y's start (the plant's states after z, w). */
 int tpjb__tr_bearing_solve(tpjb_transient *tr, int b, const double *z,
                            const double *w, double t, double W, int jac,
                            tpjb_ctx *ctx) {
+  tpjb__tr_bearing_gather(&tr->b[b], z, w);
+  return bearing_solve_at(tr, b, z, t, W, jac, ctx);
+}
+
+/* the exact solve at B's coordinates and rates already in xs, vs */
+static int bearing_solve_at(tpjb_transient *tr, int b, const double *z,
+                            double t, double W, int jac, tpjb_ctx *ctx) {
   tr_bearing *B = &tr->b[b];
-  tpjb__tr_bearing_gather(B, z, w);
   if (B->plant) tpjb__tr_plant_apply(tr, b, z + 2 * tr->m);
   if (B->pe) tpjb__tr_pe_apply(tr, b, z, W); /* T18 */
   if (tr->p.n_speed > 0) {
@@ -336,23 +345,40 @@ static void set_latest(tpjb_transient *tr, tr_bearing *B, double t, double W);
  * derivatives, the latest expansion's error there observed, the new
  * expansion taking over from the model in use over tr->fm_blend (0: at
  * once). 0 and nothing solved when the chain is full. */
-static int renew(tpjb_transient *tr, int b, const double *z, const double *w,
-                 double t, double W, tpjb_ctx *ctx) {
+static int renew_at(tpjb_transient *tr, int b, const double *z, const double *w,
+                    const double *xc, const double *vc, double t, double W,
+                    tpjb_ctx *ctx) {
   tr_bearing *B = &tr->b[b];
   if (tr->fm_blend > 0.0 && B->nch >= TR_CHAIN) return 0;
   tr->jacobians++;
   tr->fm_refresh++;
-  int st = tpjb__tr_bearing_solve(tr, b, z, w, t, W, 1, ctx);
+  int st;
+  if (xc) { /* at the orbit's centre: not a state of the motion, so the
+               least film height of the last exact solve on it is kept */
+    const double h_last = B->h_last;
+    memcpy(B->xs, xc, sizeof(double) * (size_t)B->map.n);
+    memcpy(B->vs, vc, sizeof(double) * (size_t)B->map.n);
+    st = bearing_solve_at(tr, b, z, t, W, 1, ctx);
+    B->h_last = h_last;
+  } else {
+    st = tpjb__tr_bearing_solve(tr, b, z, w, t, W, 1, ctx);
+  }
   if (st < 0) return st;
   if (B->evalid && B->eW == W) observe(tr, B, t);
   chain_push(B, 0, t, tr->fm_blend, B->F);
   set_latest(tr, B, t, W);
+  B->ecentre = xc != NULL; /* about a centre (the static solution, a mean) */
   B->evalid = 1;
   B->esteps = 0;
   /* the kept Jacobian of the exact residuals (T16) no longer matches the
    * bearings' derivatives */
   tr->jc_valid = 0;
   return 1;
+}
+
+static int renew(tpjb_transient *tr, int b, const double *z, const double *w,
+                 double t, double W, tpjb_ctx *ctx) {
+  return renew_at(tr, b, z, w, NULL, NULL, t, W, ctx);
 }
 
 void tpjb__tr_expansion_candidate(tpjb_transient *tr, double t, double W) {
@@ -399,6 +425,10 @@ static void go_exact(tpjb_transient *tr, double t, double tau) {
   }
 }
 
+/* renewed when the error predicted for the next step exceeds this
+ * fraction of the tolerance */
+#define RENEW_FRACTION 0.5
+
 int tpjb__tr_expansion_init(tpjb_transient *tr, const double *y, double t,
                             int blend, tpjb_ctx *ctx) {
   double W, A, phi;
@@ -409,13 +439,56 @@ int tpjb__tr_expansion_init(tpjb_transient *tr, const double *y, double t,
     tr_bearing *B = &tr->b[b];
     B->evalid = 0;
     B->eprev = 0;
+    B->mb_on = 0;
+    B->mb_pvalid = 0;
     if (!blend) /* prior: the film's nonlinearity on the clearance's scale,
                    replaced by the first observation */
       B->ekap = 1.0;
     if (blend && B->nch >= TR_CHAIN) B->nch = 0; /* full: at once */
     const double tau = tr->fm_blend;
     if (!B->nch) tr->fm_blend = 0.0;
-    int st = renew(tr, b, y, y + tr->m, t, W, ctx);
+    /* a run's start within the tolerance of an expansion about the static
+     * solution (at its speed, at rest): expanded there, the centre of an
+     * orbit about it (a checkpoint segment starts so without the motion's
+     * history, the same in a resumed run); else at the state */
+    double xb[TPJB_SYSTEM_MAX_DOFS], vb[TPJB_SYSTEM_MAX_DOFS];
+    int at_base = 0;
+    const double W0 = tr->p.n_speed > 0 ? tr->p.speed_w[0] : tr->speed;
+    if (!blend && W == W0) {
+      tpjb__tr_bearing_gather(B, y, y + tr->m);
+      memcpy(xb, B->xs, sizeof xb);
+      memcpy(vb, B->vs, sizeof vb);
+      tpjb__tr_bearing_gather(B, tr->z0, y + tr->m);
+      memset(B->vs, 0, sizeof B->vs); /* at rest */
+      double d = 0.0;
+      for (int j = 0; j < B->map.n; j++) {
+        const double sc = B->map.dof[j].x_scale;
+        d = fmax(d, fabs(xb[j] - B->xs[j]) / sc);
+        d = fmax(d, fabs(vb[j] - B->vs[j]) / (sc * tr->fm_rate));
+      }
+      memcpy(xb, B->xs, sizeof xb);
+      memcpy(vb, B->vs, sizeof vb);
+      at_base = d > 0.0;
+    }
+    int st;
+    if (at_base) {
+      /* expanded at the static solution, and that expansion checked at
+       * the state (an exact solve without derivatives); renewed at the
+       * state when it is off there */
+      st = renew_at(tr, b, y, y + tr->m, xb, vb, t, W, ctx);
+      if (st >= 0) {
+        tr->residuals++;
+        tr->fm_checks++;
+        st = tpjb__tr_bearing_solve(tr, b, y, y + tr->m, t, W, 0, ctx);
+      }
+      /* a candidate's error: not the model in use, not reported */
+      if (st >= 0 && observe_force(tr, B, t, B->F, 0) > RENEW_FRACTION * tr->fm_tol) {
+        B->evalid = 0; /* replaced at once, not observed again */
+        st = renew(tr, b, y, y + tr->m, t, W, ctx);
+      }
+    } else {
+      st = renew(tr, b, y, y + tr->m, t, W, ctx);
+    }
     tr->fm_blend = tau;
     if (st < 0) return st;
   }
@@ -440,9 +513,6 @@ int tpjb__tr_expansion_init(tpjb_transient *tr, const double *y, double t,
 #define PAUSE_MAX (64 * PAUSE_STEPS)
 /* the steps between checks of an expansion that is not renewed */
 #define CHECK_STEPS 50
-/* renewed when the error predicted for the next step exceeds this
- * fraction of the tolerance */
-#define RENEW_FRACTION 0.5
 
 /* a film within this factor of the height at which it counts as closed
  * (T14, h_closed) at its last exact solve: the films exact, so that the
@@ -455,6 +525,101 @@ static int near_closed(const tpjb_transient *tr) {
       return 1;
   return 0;
 }
+
+/* The period of the motion's mean (T17): a revolution, or the longest
+ * period of the harmonic forces if longer (exact for the forces at 1x /
+ * integer) */
+static double mean_period(const tpjb_transient *tr, double W) {
+  double T = W > 0.0 ? 2.0 * TPJB_PI / W : 0.0;
+  for (int k = 0; k < tr->p.n_forces; k++) {
+    const tpjb_transient_force *f = &tr->p.forces[k];
+    if (f->duration > 0.0) continue;
+    const double om = f->order > 0.0 ? f->order * W : f->frequency;
+    if (om > 0.0) T = fmax(T, 2.0 * TPJB_PI / om);
+  }
+  return T;
+}
+
+/* a new block of the mean at the accepted state xs, vs of B at t */
+static void mean_start(tr_bearing *B, double t) {
+  const int n = B->map.n;
+  B->mb_on = 1;
+  B->mb_steps = 0;
+  B->mb_t0 = B->mb_tp = t;
+  for (int j = 0; j < n; j++) {
+    B->mb_sx[j] = B->mb_sv[j] = 0.0;
+    B->mb_lo[j] = B->mb_hi[j] = B->mb_xp[j] = B->xs[j];
+    B->mb_lo[n + j] = B->mb_hi[n + j] = B->mb_vp[j] = B->vs[j];
+  }
+}
+
+/* The mean of B's state over the block of length T: the trapezoidal
+ * integral of the accepted states (xs, vs at t), the state at the block's
+ * end interpolated linearly. 1 when the block completes: its mean in xm,
+ * vm, its half range in the tolerance scales in *r, the next block begun
+ * at its end. */
+static int mean_add(const tpjb_transient *tr, tr_bearing *B, double t,
+                    double T, double *xm, double *vm, double *r,
+                    int *steps) {
+  const int n = B->map.n;
+  if (!B->mb_on || !(T > 0.0)) {
+    mean_start(B, t);
+    return 0;
+  }
+  const double te = B->mb_t0 + T;
+  const double t1 = fmin(t, te), h = t1 - B->mb_tp;
+  const double a = t > B->mb_tp ? (t1 - B->mb_tp) / (t - B->mb_tp) : 1.0;
+  double x1[TPJB_SYSTEM_MAX_DOFS], v1[TPJB_SYSTEM_MAX_DOFS];
+  for (int j = 0; j < n; j++) {
+    x1[j] = B->mb_xp[j] + a * (B->xs[j] - B->mb_xp[j]);
+    v1[j] = B->mb_vp[j] + a * (B->vs[j] - B->mb_vp[j]);
+    B->mb_sx[j] += 0.5 * h * (B->mb_xp[j] + x1[j]);
+    B->mb_sv[j] += 0.5 * h * (B->mb_vp[j] + v1[j]);
+    B->mb_lo[j] = fmin(B->mb_lo[j], x1[j]);
+    B->mb_hi[j] = fmax(B->mb_hi[j], x1[j]);
+    B->mb_lo[n + j] = fmin(B->mb_lo[n + j], v1[j]);
+    B->mb_hi[n + j] = fmax(B->mb_hi[n + j], v1[j]);
+  }
+  B->mb_steps++;
+  if (t < te) {
+    B->mb_tp = t;
+    memcpy(B->mb_xp, B->xs, sizeof(double) * (size_t)n);
+    memcpy(B->mb_vp, B->vs, sizeof(double) * (size_t)n);
+    return 0;
+  }
+  *r = 0.0;
+  for (int j = 0; j < n; j++) {
+    const double sc = B->map.dof[j].x_scale;
+    xm[j] = B->mb_sx[j] / T;
+    vm[j] = B->mb_sv[j] / T;
+    *r = fmax(*r, 0.5 * (B->mb_hi[j] - B->mb_lo[j]) / sc);
+    *r = fmax(*r, 0.5 * (B->mb_hi[n + j] - B->mb_lo[n + j]) / (sc * tr->fm_rate));
+  }
+  *steps = B->mb_steps;
+  /* the next block from te (the part of this step after it) */
+  const double h2 = t - te;
+  B->mb_on = 1;
+  B->mb_steps = 0;
+  B->mb_t0 = te;
+  B->mb_tp = t;
+  for (int j = 0; j < n; j++) {
+    B->mb_sx[j] = 0.5 * h2 * (x1[j] + B->xs[j]);
+    B->mb_sv[j] = 0.5 * h2 * (v1[j] + B->vs[j]);
+    B->mb_lo[j] = fmin(x1[j], B->xs[j]);
+    B->mb_hi[j] = fmax(x1[j], B->xs[j]);
+    B->mb_lo[n + j] = fmin(v1[j], B->vs[j]);
+    B->mb_hi[n + j] = fmax(v1[j], B->vs[j]);
+  }
+  memcpy(B->mb_xp, B->xs, sizeof(double) * (size_t)n);
+  memcpy(B->mb_vp, B->vs, sizeof(double) * (size_t)n);
+  return 1;
+}
+
+/* a block of the mean is used with at least this many steps in it */
+#define CENTRE_STEPS 8
+/* renewed at the orbit's centre when the expansion point is further from
+ * it than this fraction of the orbit's half range */
+#define CENTRE_FRACTION 0.1
 
 int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
                             tpjb_ctx *ctx) {
@@ -508,6 +673,8 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
       int st = renew(tr, b, y, y + m, t, W, ctx);
       if (st < 0) return st;
       tr->b[b].eprev = 0;
+      tr->b[b].mb_on = 0;
+      tr->b[b].mb_pvalid = 0;
     }
     return TPJB_SUCCESS;
   }
@@ -529,6 +696,7 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
     memcpy(B->pv, B->vs, sizeof(double) * (size_t)n);
     B->eprev = 1;
     B->esteps++;
+    const long refresh_b = tr->fm_refresh;
     int st = TPJB_SUCCESS;
     if (B->ekap * d * d > RENEW_FRACTION * tr->fm_tol) {
       st = renew(tr, b, y, y + m, t, W, ctx);
@@ -546,6 +714,35 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
       }
     }
     if (st < 0) return st;
+    /* the orbit's centre: the expansion renewed at the mean of the last
+     * period when its point is off it and the orbit lies within the
+     * tolerance of an expansion there */
+    double xm[TPJB_SYSTEM_MAX_DOFS], vm[TPJB_SYSTEM_MAX_DOFS], rb = 0.0;
+    int nbk = 0;
+    tpjb__tr_bearing_gather(B, y, y + m);
+    if (mean_add(tr, B, t, mean_period(tr, W), xm, vm, &rb, &nbk)) {
+      /* steady: the last two periods' means within CENTRE_FRACTION of the
+       * half range of each other, their half ranges too */
+      double dpm = 0.0;
+      for (int j = 0; j < n; j++) {
+        const double sc = B->map.dof[j].x_scale;
+        dpm = fmax(dpm, fabs(xm[j] - B->mb_pm[j]) / sc);
+        dpm = fmax(dpm, fabs(vm[j] - B->mb_pm[n + j]) / (sc * tr->fm_rate));
+      }
+      const int steady = B->mb_pvalid && nbk >= CENTRE_STEPS &&
+                         dpm <= CENTRE_FRACTION * rb &&
+                         fabs(rb - B->mb_pr) <= CENTRE_FRACTION * rb;
+      memcpy(B->mb_pm, xm, sizeof(double) * (size_t)n);
+      memcpy(B->mb_pm + n, vm, sizeof(double) * (size_t)n);
+      B->mb_pr = rb;
+      B->mb_pvalid = nbk >= CENTRE_STEPS;
+      if (steady && !B->ecentre && tr->fm_refresh == refresh_b &&
+          B->ekap * rb * rb <= RENEW_FRACTION * tr->fm_tol &&
+          distance(tr, B, xm, vm) > CENTRE_FRACTION * rb) {
+        st = renew_at(tr, b, y, y + m, xm, vm, t, W, ctx);
+        if (st < 0) return st;
+      }
+    }
     /* due and refused: the chain is full of blends in progress */
     if (st == 0 && B->ekap * d * d > RENEW_FRACTION * tr->fm_tol) behind = 1;
   }

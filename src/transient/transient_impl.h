@@ -68,6 +68,17 @@ typedef struct {
   double fx[TPJB_SYSTEM_MAX_DOFS], fx_t;
   int fx_valid;
   double h_last; /* the pads' least h_min at its last exact solve (T17) */
+  /* the mean of the state over the last period of the motion (T17, the
+   * orbit's centre): the running block's start, its integrals of x and v,
+   * its range per coordinate, the previous accepted state and time */
+  double mb_t0, mb_tp, mb_sx[TPJB_SYSTEM_MAX_DOFS], mb_sv[TPJB_SYSTEM_MAX_DOFS];
+  double mb_lo[2 * TPJB_SYSTEM_MAX_DOFS], mb_hi[2 * TPJB_SYSTEM_MAX_DOFS];
+  double mb_xp[TPJB_SYSTEM_MAX_DOFS], mb_vp[TPJB_SYSTEM_MAX_DOFS];
+  int mb_on, mb_steps;
+  /* the previous block's mean (x then v) and half range; the latest
+   * expansion about a centre */
+  double mb_pm[2 * TPJB_SYSTEM_MAX_DOFS], mb_pr;
+  int mb_pvalid, ecentre;
 } tr_bearing;
 
 /* A TABLE support of a rotor (T5b): its K, C against speed, in the

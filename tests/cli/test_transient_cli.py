@@ -307,6 +307,47 @@ if r.returncode == 0 and cf.returncode == 0:
     check(abs(dph) < 1.0, "force phase Y %g vs linear %g" %
           (ob["phase_y_deg"], math.degrees(cmath.phase(q[1]))))
 
+# the same under the film expansion (T17): expanded about the orbit's centre
+# (the static solution at each checkpoint segment's start, the mean of the
+# last period), its 1x on the weak Y axis within 1 % and 1 deg of the linear
+# response (renewed at the segments' starts on the orbit it was -2.6 %)
+r = run("--json", "--set", "transient.forces=[{amplitude: [100 N, 0], frequency: 1x, "
+        "phase: 30 deg}]", "--set", "transient.perturbation.displacement=[0, 0]",
+        "--set", "transient.orbit_revolutions=2", "--set", "transient.film_model=expansion")
+check(r.returncode == 0, "forces, expansion: exit %d: %s" % (r.returncode, r.stderr))
+if r.returncode == 0 and cf.returncode == 0:
+    ob = json.loads(r.stdout)["transient"]["orbits"][0]
+    print("1x force response, expansion: |X| %.6g |Y| %.6g" %
+          (ob["amplitude_x_m"], ob["amplitude_y_m"]))
+    check(close(ob["amplitude_x_m"], abs(q[0]), 0.01), "expansion: force |X| %g vs linear %g" %
+          (ob["amplitude_x_m"], abs(q[0])))
+    check(close(ob["amplitude_y_m"], abs(q[1]), 0.01), "expansion: force |Y| %g vs linear %g" %
+          (ob["amplitude_y_m"], abs(q[1])))
+    dph = (ob["phase_y_deg"] - math.degrees(cmath.phase(q[1])) + 180) % 360 - 180
+    check(abs(dph) < 1.0, "expansion: force phase Y %g vs linear %g" %
+          (ob["phase_y_deg"], math.degrees(cmath.phase(q[1]))))
+
+# released 2 um off the equilibrium with the same force, one segment of
+# 100 ms: the expansion starts at the release state (the static solution's
+# is off there), is renewed along the decay and then, once the orbit is
+# steady, about its centre (the mean of the last period); the 1x on Y within
+# 1 % and 1 deg of the linear response (+31 %, +31 deg renewed on the
+# orbit; +0.05 %, +0.15 deg measured)
+r = run("--json", "--set", "transient.forces=[{amplitude: [100 N, 0], frequency: 1x, "
+        "phase: 30 deg}]", "--set", "transient.perturbation.displacement=[2 um, 2 um]",
+        "--set", "transient.orbit_revolutions=2", "--set", "transient.film_model=expansion",
+        "--set", "transient.duration=100 ms", "--set", "transient.checkpoint_interval=100 ms")
+check(r.returncode == 0, "forces, released, expansion: exit %d: %s" % (r.returncode, r.stderr))
+if r.returncode == 0 and cf.returncode == 0:
+    ob = json.loads(r.stdout)["transient"]["orbits"][0]
+    print("1x force response, released, expansion: |X| %.6g |Y| %.6g" %
+          (ob["amplitude_x_m"], ob["amplitude_y_m"]))
+    check(close(ob["amplitude_y_m"], abs(q[1]), 0.01),
+          "released, expansion: force |Y| %g vs linear %g" % (ob["amplitude_y_m"], abs(q[1])))
+    dph = (ob["phase_y_deg"] - math.degrees(cmath.phase(q[1])) + 180) % 360 - 180
+    check(abs(dph) < 1.0, "released, expansion: force phase Y %g vs linear %g" %
+          (ob["phase_y_deg"], math.degrees(cmath.phase(q[1]))))
+
 # ---- refusals -----------------------------------------------------------------
 r = run("--set", "transient.speed=[[0, 0 rpm], [10 ms, 9000 rpm]]")
 check(r.returncode == 2 and "transient.initial: initial: equilibrium needs a speed > 0" in
