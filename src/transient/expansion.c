@@ -754,7 +754,7 @@ int tpjb__tr_expansion_step(tpjb_transient *tr, const double *y, double t,
       B->mb_pvalid = nbk >= CENTRE_STEPS;
       if (steady && !B->ecentre && tr->fm_refresh == refresh_b &&
           B->ekap * rb * rb <= RENEW_FRACTION * tr->fm_tol &&
-          distance(tr, B, xm, vm) > CENTRE_FRACTION * rb) {
+          distance(tr, B, xm, vm, W) > CENTRE_FRACTION * rb) {
         st = renew_at(tr, b, y, y + m, xm, vm, t, W, ctx);
         if (st < 0) return st;
       }
