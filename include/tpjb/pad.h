@@ -268,6 +268,27 @@ const double *tpjb_pad_pressure_sensitivity(const tpjb_pad *p, int l);
  * evaluation); NULL otherwise. */
 const double *tpjb_pad_pressure_rate_sensitivity(const tpjb_pad *p, int l);
 
+/* ---- The edge pressures' sensitivities, the flows' response ----------
+ * (docs/theory/supply.md §6) With the cavitated set of the last
+ * evaluation frozen (successful, Reynolds condition): the pressure's
+ * response dp (cells, Pa) to changes d_lead, d_trail of the edge
+ * pressures (tpjb_pad_set_edge_pressures) and the generalized forces'
+ * response dQ (may be NULL); one Reynolds sensitivity solve. */
+int tpjb_pad_edge_sensitivity(tpjb_pad *p, double d_lead, double d_trail,
+                              double *dp, double dQ[TPJB_Q_COUNT],
+                              tpjb_ctx *ctx);
+/* The first-order change of the last evaluation's flows dflow = (d
+ * flow_lead, d flow_trail, d flow_side), m^3/s, under a change of the film
+ * thickness (the basis of degree of freedom l when l >= 0, else the added
+ * thickness dw per cell, else none), the pressure's response dp to it
+ * (cells; NULL: none) and the edge pressures' changes d_lead, d_trail. The
+ * rates change no coefficient of the flows: their dp (from
+ * tpjb_pad_pressure_rate_sensitivity or a dwdot sensitivity) with l < 0
+ * and dw NULL. Exact for the discretized film; no solve, no allocation. */
+int tpjb_pad_flow_response(tpjb_pad *p, const tpjb_pad_conditions *cond, int l,
+                           const double *dw, const double *dp, double d_lead,
+                           double d_trail, double dflow[3], tpjb_ctx *ctx);
+
 #ifdef __cplusplus
 }
 #endif

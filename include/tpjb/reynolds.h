@@ -290,6 +290,26 @@ int tpjb_reynolds_sensitivity(tpjb_reynolds *r, const double *dkx,
                               const double *dkz, const double *dcx,
                               const double *ds, double *dp, tpjb_ctx *ctx);
 
+/* The same with a change of the boundary values instead: dp (nx nz, 0 on
+ * cavitated cells) of the last solution to the changes d_lead, d_trail of
+ * p_lead, p_trail (the solution is affine in them for a fixed cavitated
+ * set; periodic grids have none: dp = 0). Same paths and cost as
+ * tpjb_reynolds_sensitivity (docs/theory/supply.md §6). */
+int tpjb_reynolds_boundary_sensitivity(tpjb_reynolds *r, double d_lead,
+                                       double d_trail, double *dp,
+                                       tpjb_ctx *ctx);
+
+/* The change of the edge mass flows (kg/s, as tpjb_reynolds_edge_flows)
+ * under a change of the coefficients dkx, dkz, dcx, of the pressure dp
+ * (a sensitivity's) and of the boundary values d_lead, d_trail, to first
+ * order (exact: the face flows are bilinear). Any array may be NULL (0).
+ * Uses the solver's work arrays; no allocation. */
+void tpjb_reynolds_edge_flow_response(tpjb_reynolds *r, const double *dkx,
+                                      const double *dkz, const double *dcx,
+                                      const double *dp, double d_lead,
+                                      double d_trail, double *lead,
+                                      double *trail, double *side);
+
 /* Mass fluxes of the last solution through the pad edges, kg/s:
  * lead = into the pad at x = 0, trail = out at x = lx, side = out through
  * z = 0 and z = lz together (periodic: lead = trail = flux through x = 0).

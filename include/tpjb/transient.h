@@ -360,6 +360,11 @@ int tpjb_transient_n_grooves(const tpjb_transient *tr, int b);
  * on), for a run continuing another (segments, a checkpoint). */
 void tpjb_transient_plant_states(const tpjb_transient *tr, double *a);
 void tpjb_transient_set_plant_start(tpjb_transient *tr, const double *a);
+/* Verification and benchmarks: the plant rows' film blocks of the
+ * Jacobian by forward differences of the films (on != 0) instead of the
+ * films' sensitivities (default; docs/theory/supply.md §6). The
+ * differences are used anyway where a sensitivity is missing (JFO). */
+void tpjb_transient_set_plant_differences(tpjb_transient *tr, int on);
 /* The TEHD pads' modal states (transient.md T18; 0 without pad
  * elasticity): per bearing in bearing order, its pads' q (pad-major, the
  * modes in the basis' order), with pad_elasticity dynamic then their rates

@@ -804,3 +804,54 @@ int tpjb_pad_film_sensitivity(tpjb_pad *P, const tpjb_pad_conditions *cond,
   if (dQ) generalized(P, dp, dQ);
   return TPJB_SUCCESS;
 }
+
+/* ---- the edge pressures' sensitivities and the flows' response --------
+ * (docs/theory/supply.md §6) */
+
+int tpjb_pad_edge_sensitivity(tpjb_pad *P, double d_lead, double d_trail,
+                              double *dp, double dQ[TPJB_Q_COUNT],
+                              tpjb_ctx *ctx) {
+  if (!P->last_ok || P->jfo)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "pad: an edge-pressure sensitivity needs a successful "
+                      "evaluation under the Reynolds condition before it");
+  int st = tpjb_reynolds_boundary_sensitivity(P->rey, d_lead, d_trail, dp, ctx);
+  if (st < 0) return st;
+  if (dQ) generalized(P, dp, dQ);
+  return TPJB_SUCCESS;
+}
+
+int tpjb_pad_flow_response(tpjb_pad *P, const tpjb_pad_conditions *cond, int l,
+                           const double *dw, const double *dp, double d_lead,
+                           double d_trail, double dflow[3], tpjb_ctx *ctx) {
+  if (!P->last_ok || P->jfo)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "pad: a flow response needs a successful evaluation "
+                      "under the Reynolds condition before it");
+  const int nx = P->nx, nz = P->nz;
+  const int thick = l >= 0 || dw;
+  if (l >= 0) {
+    thickness_coefficients(P, cond, P->turb_on,
+                           tpjb_film_basis(P->film, TPJB_AT_XFACES, l),
+                           tpjb_film_basis(P->film, TPJB_AT_ZFACES, l));
+  } else if (dw) {
+    const int periodic = tpjb_reynolds_grid_of(P->rey)->periodic_x;
+    for (int j = 0; j < nz; j++)
+      for (int i = 0; i <= nx; i++)
+        P->dkx[i + (nx + 1) * j] = xface_of(P, dw, i, j, periodic);
+    for (int j = 0; j <= nz; j++)
+      for (int i = 0; i < nx; i++) P->dkz[i + nx * j] = zface_of(P, dw, i, j);
+    thickness_coefficients(P, cond, P->turb_on, P->dkx, P->dkz);
+  }
+  double ml, mt, ms;
+  tpjb_reynolds_edge_flow_response(P->rey, thick ? P->dkx : NULL,
+                                   thick ? P->dkz : NULL, thick ? P->dcx : NULL,
+                                   dp, d_lead, d_trail, &ml, &mt, &ms);
+  /* volumetric, both halves, as tpjb_pad_evaluate's flows */
+  const double w = P->half ? 2.0 : 1.0;
+  const double rho_v = P->props ? mean(P->props->rhoc, P->ncell) : cond->rho;
+  dflow[0] = w * ml / rho_v;
+  dflow[1] = w * mt / rho_v;
+  dflow[2] = w * ms / rho_v;
+  return TPJB_SUCCESS;
+}

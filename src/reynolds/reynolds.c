@@ -452,6 +452,8 @@ int tpjb_reynolds_solve(tpjb_reynolds *r, const tpjb_reynolds_bc *bc,
 /* sensitivity, flows                                                      */
 /* ---------------------------------------------------------------------- */
 
+static int sensitivity_solve(tpjb_reynolds *r, double *dp, tpjb_ctx *ctx);
+
 int tpjb_reynolds_sensitivity(tpjb_reynolds *r, const double *dkx,
                               const double *dkz, const double *dcx,
                               const double *ds, double *dp, tpjb_ctx *ctx) {
@@ -467,6 +469,12 @@ int tpjb_reynolds_sensitivity(tpjb_reynolds *r, const double *dkx,
   tpjb__reynolds_cell_balance(r, dkx, dkz, dcx, ds, r->p, &r->bc, NULL, NULL, dp);
   for (int c = 0; c < r->n; c++)
     dp[c] = r->cav[c] ? 0.0 : -dp[c];
+  return sensitivity_solve(r, dp, ctx);
+}
+
+/* A dp = b (b in dp, 0 on the cavitated cells) with the last solve's
+ * matrix: the paths of tpjb_reynolds_sensitivity */
+static int sensitivity_solve(tpjb_reynolds *r, double *dp, tpjb_ctx *ctx) {
   if (r->path == TPJB_REYNOLDS_LINEAR_MULTIGRID) {
     /* multigrid path: PCG from 0 with the hierarchy of the final matrix,
      * to the solve's tolerance (R20) */
@@ -555,6 +563,74 @@ void tpjb_reynolds_edge_flows(const tpjb_reynolds *r, double *lead,
     }
     for (int i = 0; i < nx; i++)
       qs += r->qz[i + nx * nz] - r->qz[i]; /* out at z = lz and z = 0 (R7) */
+  }
+  if (lead) *lead = ql;
+  if (trail) *trail = qt;
+  if (side) *side = qs;
+}
+
+int tpjb_reynolds_boundary_sensitivity(tpjb_reynolds *r, double d_lead,
+                                       double d_trail, double *dp,
+                                       tpjb_ctx *ctx) {
+  if (!r || !dp)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "reynolds: NULL %s",
+                      r ? "dp" : "solver");
+  if (!r->have_solution)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "reynolds: sensitivity needs a successful solve first "
+                      "(none, or the last solve failed)");
+  /* the boundary values enter A p - f through the edge faces only: its
+   * derivative is the balance of p = 0 with the changes as the boundary
+   * values and no Couette flow or source (R11) */
+  tpjb_reynolds_bc bc = r->bc;
+  bc.p_lead = r->grid.periodic_x ? 0.0 : d_lead;
+  bc.p_trail = r->grid.periodic_x ? 0.0 : d_trail;
+  bc.p_side = 0.0;
+  memset(r->pw, 0, (size_t)r->n * sizeof(double));
+  tpjb__reynolds_cell_balance(r, r->kx, r->kz, NULL, NULL, r->pw, &bc, NULL,
+                              NULL, dp);
+  for (int c = 0; c < r->n; c++)
+    dp[c] = r->cav[c] ? 0.0 : -dp[c];
+  return sensitivity_solve(r, dp, ctx);
+}
+
+void tpjb_reynolds_edge_flow_response(tpjb_reynolds *r, const double *dkx,
+                                      const double *dkz, const double *dcx,
+                                      const double *dp, double d_lead,
+                                      double d_trail, double *lead,
+                                      double *trail, double *side) {
+  double ql = 0.0, qt = 0.0, qs = 0.0;
+  if (r && r->have_solution) {
+    const int nx = r->grid.nx, nz = r->grid.nz;
+    /* the face flows are bilinear in the coefficients and (p, boundary
+     * values) plus the Couette term: their change is that of the
+     * coefficients at the solution's p and boundary values plus that of
+     * p and the boundary values at the solution's coefficients */
+    for (int pass = 0; pass < 2; pass++) {
+      if (pass == 0 && !dkx && !dkz && !dcx) continue;
+      if (pass == 1 && !dp && d_lead == 0.0 && d_trail == 0.0) continue;
+      tpjb_reynolds_bc bc = r->bc;
+      const double *p = r->p;
+      if (pass == 1) {
+        bc.p_lead = d_lead;
+        bc.p_trail = d_trail;
+        bc.p_side = 0.0;
+        if (dp) {
+          p = dp;
+        } else {
+          memset(r->pw, 0, (size_t)r->n * sizeof(double));
+          p = r->pw;
+        }
+      }
+      tpjb__reynolds_cell_balance(r, pass ? r->kx : dkx, pass ? r->kz : dkz,
+                                  pass ? NULL : dcx, NULL, p, &bc, r->qxw,
+                                  r->qzw, r->rw);
+      for (int j = 0; j < nz; j++) {
+        ql += r->qxw[(nx + 1) * j];
+        qt += r->qxw[(nx + 1) * j + nx];
+      }
+      for (int i = 0; i < nx; i++) qs += r->qzw[i + nx * nz] - r->qzw[i];
+    }
   }
   if (lead) *lead = ql;
   if (trail) *trail = qt;

@@ -42,6 +42,14 @@ typedef struct tr_plant {
   double dFdp[ND * G];         /* the bearing's F_k against p_j: [k + nmap j] */
   double dDdp[G * G];          /* D_i against p_j: [i + n j] */
   double dDdx[G * ND], dDdv[G * ND]; /* D_i against x_k, v_k: [i + n k] */
+  /* each pad's pressure response to its leading and trailing edge
+   * pressures at the last film Jacobian (cells: [nc (2 pad + edge)]), valid
+   * when exact (the Reynolds condition's sensitivities; else the
+   * differences above) */
+  double *dpe;
+  int nc, exact;
+  int fd;                      /* differences wanted (verification) */
+  long fd_evals;               /* film evaluations of the differences */
   /* work */
   double Fw[ND], xw[ND], vw[ND];
   double R[NS], Jx[NS * NS], Jd[NS * NS];
@@ -115,6 +123,13 @@ int tpjb__tr_plant_create(tpjb_transient *tr, const tr_model *md,
     B->plant = P;
     P->evw = tpjb_calloc(ctx, (size_t)n, sizeof(tpjb_pad_eval));
     if (!P->evw) return TPJB_ERR_NOMEM;
+    for (int i = 0; i < n; i++) {
+      int fnx = 0, fnz = 0;
+      tpjb_film_size(tpjb_pad_film(tpjb_system_pad(B->S, i)), &fnx, &fnz);
+      if (fnx * fnz > P->nc) P->nc = fnx * fnz;
+    }
+    P->dpe = tpjb_calloc(ctx, (size_t)2 * n * (size_t)P->nc, sizeof(double));
+    if (!P->dpe) return TPJB_ERR_NOMEM;
     P->p = *pl;
     P->n = n;
     P->na = tpjb_supply_plant_size(pl, n);
@@ -167,6 +182,7 @@ void tpjb__tr_plant_destroy(tpjb_transient *tr) {
       tpjb_pad_set_edge_pressures(tpjb_system_pad(tr->b[b].S, i), P->lead0[i],
                                   P->trail0[i]);
     tpjb_free(tr->actx, P->evw);
+    tpjb_free(tr->actx, P->dpe);
     tpjb_free(tr->actx, P);
     tr->b[b].plant = NULL;
   }
@@ -241,11 +257,95 @@ void tpjb__tr_plant_apply(tpjb_transient *tr, int b, const double *a) {
   set_edges(B->S, P, P->pg);
 }
 
+/* pad k's flow changes fl (lead, trail) into the demands' column col
+ * (D_i = lead of pad i - trail of pad prev[i]) */
+static void add_flows(const tr_plant *P, int k, const double *fl, double *col) {
+  col[k] += fl[0];
+  for (int i = 0; i < P->n; i++)
+    if (P->prev[i] == k) col[i] -= fl[1];
+}
+
+/* The coupling's derivatives from the films' sensitivities at the
+ * evaluation with derivatives just made: the flows are linear in p and in
+ * the face coefficients, the pressure affine in the edge pressures (one
+ * more right-hand side per edge on the Reynolds factor). Returns 1 when a
+ * sensitivity is missing (JFO, or a coordinate without its pressure
+ * sensitivity): the differences are used instead. */
+static int exact_derivs(tpjb_transient *tr, tr_bearing *B, tr_plant *P,
+                        tpjb_ctx *ctx) {
+  const int n = P->n, nm = B->map.n;
+  const tpjb_pad_conditions *cond = tpjb_system_conditions(B->S);
+  if (cond->cavitation == TPJB_PAD_CAVITATION_JFO) return 1;
+  for (int k = 0; k < n; k++) {
+    const tpjb_pad *pd = tpjb_system_pad(B->S, k);
+    for (int v = 0; v < nm; v++) {
+      const int pv = B->map.dof[v].pad, l = B->map.dof[v].kind;
+      if (pv >= 0 && pv != k) continue;
+      if (!tpjb_pad_pressure_sensitivity(pd, l) ||
+          !tpjb_pad_pressure_rate_sensitivity(pd, l))
+        return 1;
+    }
+  }
+  memset(P->dDdx, 0, sizeof(double) * (size_t)n * nm);
+  memset(P->dDdv, 0, sizeof(double) * (size_t)n * nm);
+  memset(P->dDdp, 0, sizeof(double) * (size_t)n * n);
+  memset(P->dFdp, 0, sizeof(double) * (size_t)nm * n);
+  for (int k = 0; k < n; k++) {
+    tpjb_pad *pd = tpjb_system_pad(B->S, k);
+    double fl[3];
+    int st;
+    /* the coordinates (the thickness and the pressure's response) and the
+     * rates (the pressure's response only) */
+    for (int v = 0; v < nm; v++) {
+      const int pv = B->map.dof[v].pad, l = B->map.dof[v].kind;
+      if (pv >= 0 && pv != k) continue;
+      st = tpjb_pad_flow_response(pd, cond, l, NULL,
+                                  tpjb_pad_pressure_sensitivity(pd, l), 0.0,
+                                  0.0, fl, ctx);
+      if (st < 0) return st;
+      add_flows(P, k, fl, P->dDdx + (size_t)n * v);
+      st = tpjb_pad_flow_response(pd, cond, -1, NULL,
+                                  tpjb_pad_pressure_rate_sensitivity(pd, l),
+                                  0.0, 0.0, fl, ctx);
+      if (st < 0) return st;
+      add_flows(P, k, fl, P->dDdv + (size_t)n * v);
+    }
+    /* the edges: the leading one is groove k, the trailing one every
+     * groove j with prev[j] = k */
+    for (int e = 0; e < 2; e++) {
+      double dQ[TPJB_Q_COUNT];
+      double *dp = P->dpe + (size_t)P->nc * (2 * k + e);
+      st = tpjb_pad_edge_sensitivity(pd, e == 0, e == 1, dp, dQ, ctx);
+      if (st < 0) return st;
+      st = tpjb_pad_flow_response(pd, cond, -1, NULL, dp, e == 0, e == 1, fl,
+                                  ctx);
+      if (st < 0) return st;
+      for (int j = 0; j < n; j++) {
+        if (e == 0 ? j != k : P->prev[j] != k) continue;
+        add_flows(P, k, fl, P->dDdp + (size_t)n * j);
+        for (int v = 0; v < nm; v++) {
+          const int pv = B->map.dof[v].pad;
+          if (pv < 0 || pv == k) P->dFdp[v + nm * j] += dQ[B->map.dof[v].kind];
+        }
+      }
+    }
+  }
+  return 0;
+}
+
 int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
   tr_bearing *B = &tr->b[b];
   tr_plant *P = B->plant;
   if (!P) return TPJB_SUCCESS;
   const int n = P->n, nm = B->map.n;
+  if (!P->fd) {
+    const int ex = exact_derivs(tr, B, P, ctx);
+    if (ex < 0) return ex;
+    P->exact = ex == 0;
+    if (P->exact) return TPJB_SUCCESS;
+  } else {
+    P->exact = 0;
+  }
   double D0[G], D[G];
   demand(P, B->ev, D0, NULL, NULL);
   const double eps = 1.4901161193847656e-08; /* sqrt(DBL_EPSILON) */
@@ -287,6 +387,7 @@ int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
       P->dFdp[k + nm * j] = (P->Fw[k] - B->F[k]) / hp;
   }
   tr->residuals += 2 * nm + n;
+  P->fd_evals += 2 * nm + n;
   return TPJB_SUCCESS;
 }
 
@@ -438,4 +539,10 @@ int tpjb_transient_supply(const tpjb_transient *tr, int b,
   st->converged = 1;
   st->transient = 1;
   return TPJB_SUCCESS;
+}
+
+void tpjb_transient_set_plant_differences(tpjb_transient *tr, int on) {
+  if (!tr) return;
+  for (int b = 0; b < tr->nb; b++)
+    if (tr->b[b].plant) tr->b[b].plant->fd = on != 0;
 }
