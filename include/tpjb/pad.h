@@ -268,6 +268,12 @@ const double *tpjb_pad_pressure_sensitivity(const tpjb_pad *p, int l);
  * evaluation); NULL otherwise. */
 const double *tpjb_pad_pressure_rate_sensitivity(const tpjb_pad *p, int l);
 
+/* The density (kg/m^3) the evaluations turn the film's mass flows into
+ * the volumetric flow_lead, flow_trail, flow_side with: the mean of the
+ * film properties' cell densities (THD, TEHD); 0 without properties (HD:
+ * the conditions' rho). */
+double tpjb_pad_flow_density(const tpjb_pad *p);
+
 /* ---- The edge pressures' sensitivities, the flows' response ----------
  * (docs/theory/supply.md §6) With the cavitated set of the last
  * evaluation frozen (successful, Reynolds condition): the pressure's

@@ -12,8 +12,7 @@ static const int pads_values[] = {TPJB_TRANSIENT_PADS_FROZEN,
 const enum_spec tpjb__pad_elasticity_enum = {3, pads_names, pads_values, NULL, 0};
 
 /* quasi_static and dynamic need the pad bodies (model.level tehd) on the
- * rigid pivot patch, the Reynolds condition and no supply plant's states
- * (a bearing case; a rotor's bearings are checked when the transient is
+ * rigid pivot patch and the Reynolds condition (a bearing case; a rotor's bearings are checked when the transient is
  * made; the reasons: docs/theory/transient.md T18) */
 int tpjb__transient_pads_check(rd *r, const section *s, const item *vals,
                                const tpjb_io_transient *t) {
@@ -26,8 +25,6 @@ int tpjb__transient_pads_check(rd *r, const section *s, const item *vals,
     why = "needs the pads' bodies of model.level tehd";
   else if (c->model.cavitation == TPJB_CAVITATION_JFO)
     why = "needs model.cavitation reynolds (not jfo)";
-  else if (c->operating.plant.enabled)
-    why = "is not available with operating.supply.plant's states";
   else if (c->tehd.pivot_support != TPJB_SOLID_SUPPORT_RIGID)
     why = "needs tehd.pivot_support rigid";
   if (!why) return 0;

@@ -855,3 +855,7 @@ int tpjb_pad_flow_response(tpjb_pad *P, const tpjb_pad_conditions *cond, int l,
   dflow[2] = w * ms / rho_v;
   return TPJB_SUCCESS;
 }
+
+double tpjb_pad_flow_density(const tpjb_pad *P) {
+  return P->props ? mean(P->props->rhoc, P->ncell) : 0.0;
+}

@@ -57,6 +57,11 @@ struct tr_pe {
    * Aqq (nm x nm), Afq (n x nm, k + n j: dF_k / dq_j) */
   double *Aqx, *Aqv, *Aqq, *Afq;
   double *Aqqd, *Afqd;       /* the same against q' (the face's squeeze) */
+  /* with the bearing's supply plant (docs/theory/supply.md §6): per pad
+   * the edge flows' response to q_j and q_j' (Fq, Fqd: [2 (i nm + j) + e],
+   * e = 0 leading, 1 trailing) and the film rows' response to the edge
+   * pressures (Aqe: [nm (2 i + e) + k], -Mp dp/dp_edge) */
+  double *Fq, *Fqd, *Aqe;
   /* the pad's coupled z indices (journal, pedestal, its coordinates) */
   int nzc[TPJB_MAX_PADS], zc[TPJB_MAX_PADS][TR_MAX_LOCAL];
 };
@@ -111,11 +116,10 @@ int tpjb__tr_pe_create(tpjb_transient *tr, const tr_model *md, tpjb_ctx *ctx) {
     const tpjb_bearing *bg = md->bearing[b];
     if (!bg || !tpjb_bearing_pad_solid(bg, 0)) continue; /* not TEHD */
     const tpjb_case *c = tpjb_bearing_case(bg);
-    if (B->plant || B->cond.cavitation == TPJB_PAD_CAVITATION_JFO)
+    if (B->cond.cavitation == TPJB_PAD_CAVITATION_JFO)
       return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                         "transient: pad_elasticity %s needs the "
-                        "Reynolds condition and no supply plant's states "
-                        "(bearing %d)", mode, b + 1);
+                        "Reynolds condition (bearing %d)", mode, b + 1);
     struct tr_pe *P = tpjb_calloc(ctx, 1, sizeof *P);
     if (!P) return TPJB_ERR_NOMEM;
     B->pe = P;
@@ -149,6 +153,12 @@ int tpjb__tr_pe_create(tpjb_transient *tr, const tr_model *md, tpjb_ctx *ctx) {
     P->qps = tpjb_calloc(ctx, (size_t)np * nm, sizeof(double));
     P->start = tpjb_calloc(ctx, (size_t)P->nst, sizeof(double));
     P->last = tpjb_calloc(ctx, (size_t)P->nst, sizeof(double));
+    if (B->plant) {
+      P->Fq = tpjb_calloc(ctx, (size_t)np * nm * 2, sizeof(double));
+      P->Fqd = tpjb_calloc(ctx, (size_t)np * nm * 2, sizeof(double));
+      P->Aqe = tpjb_calloc(ctx, (size_t)np * nm * 2, sizeof(double));
+      if (!P->Fq || !P->Fqd || !P->Aqe) return TPJB_ERR_NOMEM;
+    }
     P->bg = bg;
     if (!P->wf || !P->w || !P->dp || !P->g || !P->Aqx || !P->Aqv || !P->Aqq ||
         !P->Afq || !P->Aqqd || !P->Afqd || !P->wd || !P->qps || !P->start ||
@@ -156,6 +166,15 @@ int tpjb__tr_pe_create(tpjb_transient *tr, const tr_model *md, tpjb_ctx *ctx) {
       return TPJB_ERR_NOMEM;
     for (int i = 0; i < np; i++)
       tpjb_pad_set_deformation_rate(tpjb_system_pad(B->S, i), P->wd + (size_t)nc * i);
+    { /* the films at the static state (the pads' last evaluation may be
+       * another's: an earlier transient on the same system) */
+      double xs[TPJB_SYSTEM_MAX_DOFS], F[TPJB_SYSTEM_MAX_DOFS];
+      tpjb_pad_eval ev[TPJB_MAX_PADS];
+      tpjb_system_gather(&B->map, tpjb_system_state_of(B->S), xs);
+      int st = tpjb_system_residual(B->S, &B->map, xs, NULL, 0.0, F, NULL,
+                                    NULL, ev, ctx);
+      if (st < 0) return st;
+    }
     /* the static pressure's part (gauge) of the first pad checks the basis */
     const double *ps = tpjb_pad_pressure(p0);
     for (int m = 0; m < nc; m++) P->g[m] = ps[m] - P->p_amb;
@@ -231,6 +250,9 @@ void tpjb__tr_pe_destroy(tpjb_transient *tr) {
     tpjb_free(ctx, P->Aqv);
     tpjb_free(ctx, P->Aqq);
     tpjb_free(ctx, P->Afq);
+    tpjb_free(ctx, P->Fq);
+    tpjb_free(ctx, P->Fqd);
+    tpjb_free(ctx, P->Aqe);
     tpjb_free(ctx, P);
     tr->b[b].pe = NULL;
   }
@@ -282,6 +304,15 @@ int tpjb__tr_pe_rows(const tpjb_transient *tr, int col, sunindextype *rows) {
   for (int a = 0; a < P->nzc[i]; a++) { /* the forces, then q_i's rows */
     if (rows) rows[k] = m + P->zc[i][a];
     k++;
+  }
+  { /* the plant's groove rows the pad's edge flows enter (supply.md §6) */
+    int ng = 0, g0 = 0;
+    const int *up = tpjb__tr_plant_upstream(tr, b, &ng, &g0);
+    for (int g = 0; up && g < ng; g++)
+      if (g == i || up[g] == i) {
+        if (rows) rows[k] = g0 + g;
+        k++;
+      }
   }
   if (P->dyn) { /* q_i,j's row (q' - u), then u_i's rows */
     if (rows) rows[k] = P->q0 + i * P->nm + j;
@@ -392,6 +423,40 @@ static void project(const struct tr_pe *P, const double *dp, double *acc,
   }
 }
 
+/* pad i's coupling with the plant at its evaluation with derivatives:
+ * the edge flows' response to each mode's q_j (the face moved by Wm_j and
+ * the pressure's response) and q_j' (the pressure's response to the
+ * squeeze rho Wm_j), and the film rows' response to the edge pressures
+ * -Mp dp/dp_edge (one more right-hand side each on the film's factor) */
+static int plant_derivs(struct tr_pe *P, tpjb_pad *pd,
+                        const tpjb_pad_conditions *cond, int i, tpjb_ctx *ctx) {
+  const int nm = P->nm, nc = P->nc;
+  double fl[3];
+  for (int j = 0; j < nm; j++) {
+    for (int c = 0; c < nc; c++) P->g[c] = P->basis.Wm[j + nm * c];
+    int st = tpjb_pad_film_sensitivity(pd, cond, P->g, NULL, P->dp, NULL, ctx);
+    if (st < 0) return st;
+    if ((st = tpjb_pad_flow_response(pd, cond, -1, P->g, P->dp, 0.0, 0.0, fl,
+                                     ctx)) < 0)
+      return st;
+    P->Fq[2 * (i * nm + j)] = fl[0];
+    P->Fq[2 * (i * nm + j) + 1] = fl[1];
+    st = tpjb_pad_film_sensitivity(pd, cond, NULL, P->g, P->dp, NULL, ctx);
+    if (st < 0) return st;
+    if ((st = tpjb_pad_flow_response(pd, cond, -1, NULL, P->dp, 0.0, 0.0, fl,
+                                     ctx)) < 0)
+      return st;
+    P->Fqd[2 * (i * nm + j)] = fl[0];
+    P->Fqd[2 * (i * nm + j) + 1] = fl[1];
+  }
+  for (int e = 0; e < 2; e++) {
+    int st = tpjb_pad_edge_sensitivity(pd, e == 0, e == 1, P->dp, NULL, ctx);
+    if (st < 0) return st;
+    project(P, P->dp, P->Aqe + (size_t)nm * (2 * i + e), 1);
+  }
+  return TPJB_SUCCESS;
+}
+
 int tpjb__tr_pe_derivs(tpjb_transient *tr, int b, tpjb_ctx *ctx) {
   struct tr_pe *P = tr->b[b].pe;
   if (!P) return 0;
@@ -441,7 +506,17 @@ int tpjb__tr_pe_derivs(tpjb_transient *tr, int b, tpjb_ctx *ctx) {
         Afqd[v + n * j] = (pv < 0 || pv == i) ? dQ[B->map.dof[v].kind] : 0.0;
       }
     }
+    if (B->plant) { /* the coupling with the plant (supply.md §6) */
+      int st = plant_derivs(P, pd, cond, i, ctx);
+      if (st < 0) return st;
+      const double f = tpjb__tr_plant_oil_factor(tr, b, i);
+      for (int k = 0; k < 2 * nm; k++) {
+        P->Fq[2 * i * nm + k] *= f;
+        P->Fqd[2 * i * nm + k] *= f;
+      }
+    }
     if (P->vacuum) { /* the rows do not see the film */
+      if (P->Aqe) memset(P->Aqe + (size_t)2 * nm * i, 0, sizeof(double) * 2 * (size_t)nm);
       memset(Aqx, 0, sizeof(double) * (size_t)nm * n);
       memset(Aqv, 0, sizeof(double) * (size_t)nm * n);
       memset(Aqqd, 0, sizeof(double) * (size_t)nm * nm);
@@ -531,6 +606,30 @@ void tpjb__tr_pe_jacobian(tpjb_transient *tr, double cj, double *Ax) {
             if (ev) *ev += cc * Aqv[k + nm * v];
           }
         }
+      int ng = 0, g0 = 0;
+      const int *up = P->Fq ? tpjb__tr_plant_upstream(tr, b, &ng, &g0) : NULL;
+      for (int g = 0; up && g < ng; g++) { /* the plant (supply.md §6) */
+        const int lead = g == i, trail = up[g] == i;
+        if (!lead && !trail) continue;
+        /* the film rows on groove g's pressure: -Mp dp/dp_g */
+        for (int k = 0; k < nm; k++) {
+          double *e = entry(tr, Ax, f0 + k, g0 + g);
+          if (!e) continue;
+          if (lead) *e += P->Aqe[nm * (2 * i) + k];
+          if (trail) *e += P->Aqe[nm * (2 * i + 1) + k];
+        }
+        /* groove g's row (+ D_g = lead of pad g - trail of pad up[g]) on
+         * the pad's q (the face) and q' (its squeeze; u with dynamic) */
+        for (int j = 0; j < nm; j++) {
+          const double *fq = P->Fq + 2 * (i * nm + j);
+          const double *fd = P->Fqd + 2 * (i * nm + j);
+          const double dq = (lead ? fq[0] : 0.0) - (trail ? fq[1] : 0.0);
+          const double dd = (lead ? fd[0] : 0.0) - (trail ? fd[1] : 0.0);
+          double *e = entry(tr, Ax, g0 + g, r0 + j);
+          if (e) *e += P->dyn ? dq : dq + cj * dd;
+          if (P->dyn && (e = entry(tr, Ax, g0 + g, r0 + P->nq + j))) *e += dd;
+        }
+      }
       for (int j = 0; j < nm; j++) {
         if (P->dyn) { /* T18c: q_j and u_j = q_j' columns */
           const int cq = r0 + j, cu = r0 + P->nq + j;
@@ -639,5 +738,12 @@ int tpjb__tr_pe_basis(const tpjb_transient *tr, int b,
   *basis = &P->basis;
   *Mq = P->Mq;
   *Cq = P->Cq;
+  return P->nm;
+}
+
+int tpjb__tr_pe_film_rows(const tpjb_transient *tr, int b, int pad, int *row0) {
+  const struct tr_pe *P = b >= 0 && b < tr->nb ? tr->b[b].pe : NULL;
+  if (!P || pad < 0 || pad >= P->np) return 0;
+  *row0 = P->q0 + (P->dyn ? P->nq : 0) + pad * P->nm;
   return P->nm;
 }

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "tpjb/pad.h"
+#include "pad_elastic.h"
 #include "transient_impl.h"
 
 #define G TPJB_SUPPLY_MAX_GROOVES
@@ -79,11 +80,23 @@ static void upstream_of(const tpjb_system *S, int n, int *prev) {
   }
 }
 
+/* pad i's volumetric flows as oil at the supply density (the static
+ * solve's leading_edge_oil, trailing_edge_oil, supply.md §3): the films'
+ * flows are volumes at their mean density (THD, TEHD), mass flows over
+ * the supply density here; 1 under HD (one density) */
+static double oil_factor(const tpjb_system *S, const tr_plant *P, int i) {
+  const double rv = tpjb_pad_flow_density(tpjb_system_pad(S, i));
+  return rv > 0.0 && P->p.rho > 0.0 ? rv / P->p.rho : 1.0;
+}
+
 /* the films' net demand of each groove from pad evaluations ev */
-static void demand(const tr_plant *P, const tpjb_pad_eval *ev, double *D,
-                   double *draw, double *hot) {
+static void demand(const tpjb_system *S, const tr_plant *P,
+                   const tpjb_pad_eval *ev, double *D, double *draw,
+                   double *hot) {
   for (int i = 0; i < P->n; i++) {
-    const double dr = ev[i].flow_lead, ho = ev[P->prev[i]].flow_trail;
+    const int u = P->prev[i];
+    const double dr = ev[i].flow_lead * oil_factor(S, P, i);
+    const double ho = ev[u].flow_trail * oil_factor(S, P, u);
     if (D) D[i] = dr - ho;
     if (draw) draw[i] = dr;
     if (hot) hot[i] = ho;
@@ -188,11 +201,31 @@ void tpjb__tr_plant_destroy(tpjb_transient *tr) {
   }
 }
 
+/* the pads whose film rows see groove g (its leading pad g and the pad
+ * prev[g] discharging into it; T18): their count, ascending into pads */
+static int groove_pads(const tr_plant *P, int g, int *pads) {
+  int k = 0;
+  pads[k++] = g;
+  if (P->prev[g] != g) pads[k++] = P->prev[g];
+  if (k == 2 && pads[1] < pads[0]) {
+    const int t = pads[0];
+    pads[0] = pads[1];
+    pads[1] = t;
+  }
+  return k;
+}
+
 int tpjb__tr_plant_nnz(const tpjb_transient *tr) {
   int nnz = 0;
   for (int b = 0; b < tr->nb; b++) {
     const tr_plant *P = tr->b[b].plant;
-    if (P) nnz += 3 * P->nls * P->n + P->na * P->na;
+    if (!P) continue;
+    nnz += 3 * P->nls * P->n + P->na * P->na;
+    for (int g = 0; g < P->n; g++) { /* the pads' film rows (T18) */
+      int pads[2], r0 = 0;
+      const int np = groove_pads(P, g, pads);
+      for (int a = 0; a < np; a++) nnz += tpjb__tr_pe_film_rows(tr, b, pads[a], &r0);
+    }
   }
   return nnz;
 }
@@ -223,6 +256,16 @@ int tpjb__tr_plant_rows(const tpjb_transient *tr, int col, sunindextype *rows) {
         if (rows) rows[q] = m + P->ls[a];
     for (int r = 0; r < P->na; r++, q++)
       if (rows) rows[q] = 2 * m + P->a0 + r;
+    if (k < P->n) { /* the film rows of the elastic pads at its edges (T18) */
+      int pads[2];
+      const int np = groove_pads(P, k, pads);
+      for (int a = 0; a < np; a++) {
+        int r0 = 0;
+        const int nr = tpjb__tr_pe_film_rows(tr, b, pads[a], &r0);
+        for (int r = 0; r < nr; r++, q++)
+          if (rows) rows[q] = r0 + r;
+      }
+    }
   }
   return q;
 }
@@ -259,10 +302,12 @@ void tpjb__tr_plant_apply(tpjb_transient *tr, int b, const double *a) {
 
 /* pad k's flow changes fl (lead, trail) into the demands' column col
  * (D_i = lead of pad i - trail of pad prev[i]) */
-static void add_flows(const tr_plant *P, int k, const double *fl, double *col) {
-  col[k] += fl[0];
+static void add_flows(const tpjb_system *S, const tr_plant *P, int k,
+                      const double *fl, double *col) {
+  const double f = oil_factor(S, P, k);
+  col[k] += f * fl[0];
   for (int i = 0; i < P->n; i++)
-    if (P->prev[i] == k) col[i] -= fl[1];
+    if (P->prev[i] == k) col[i] -= f * fl[1];
 }
 
 /* The coupling's derivatives from the films' sensitivities at the
@@ -303,12 +348,12 @@ static int exact_derivs(tpjb_transient *tr, tr_bearing *B, tr_plant *P,
                                   tpjb_pad_pressure_sensitivity(pd, l), 0.0,
                                   0.0, fl, ctx);
       if (st < 0) return st;
-      add_flows(P, k, fl, P->dDdx + (size_t)n * v);
+      add_flows(B->S, P, k, fl, P->dDdx + (size_t)n * v);
       st = tpjb_pad_flow_response(pd, cond, -1, NULL,
                                   tpjb_pad_pressure_rate_sensitivity(pd, l),
                                   0.0, 0.0, fl, ctx);
       if (st < 0) return st;
-      add_flows(P, k, fl, P->dDdv + (size_t)n * v);
+      add_flows(B->S, P, k, fl, P->dDdv + (size_t)n * v);
     }
     /* the edges: the leading one is groove k, the trailing one every
      * groove j with prev[j] = k */
@@ -322,7 +367,7 @@ static int exact_derivs(tpjb_transient *tr, tr_bearing *B, tr_plant *P,
       if (st < 0) return st;
       for (int j = 0; j < n; j++) {
         if (e == 0 ? j != k : P->prev[j] != k) continue;
-        add_flows(P, k, fl, P->dDdp + (size_t)n * j);
+        add_flows(B->S, P, k, fl, P->dDdp + (size_t)n * j);
         for (int v = 0; v < nm; v++) {
           const int pv = B->map.dof[v].pad;
           if (pv < 0 || pv == k) P->dFdp[v + nm * j] += dQ[B->map.dof[v].kind];
@@ -347,7 +392,7 @@ int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
     P->exact = 0;
   }
   double D0[G], D[G];
-  demand(P, B->ev, D0, NULL, NULL);
+  demand(B->S, P, B->ev, D0, NULL, NULL);
   const double eps = 1.4901161193847656e-08; /* sqrt(DBL_EPSILON) */
   const double W = fabs(tpjb_system_conditions(B->S)->omega);
   memcpy(P->xw, B->xs, sizeof(double) * (size_t)nm);
@@ -365,7 +410,7 @@ int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
                                   NULL, P->evw, ctx);
     z[kk] = z0;
     if (st < 0) return st;
-    demand(P, P->evw, D, NULL, NULL);
+    demand(B->S, P, P->evw, D, NULL, NULL);
     double *dst = rate ? P->dDdv : P->dDdx;
     for (int i = 0; i < n; i++) dst[i + n * kk] = (D[i] - D0[i]) / hh;
   }
@@ -381,13 +426,19 @@ int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
     pw[j] = P->pg[j];
     set_edges(B->S, P, pw);
     if (st < 0) return st;
-    demand(P, P->evw, D, NULL, NULL);
+    demand(B->S, P, P->evw, D, NULL, NULL);
     for (int i = 0; i < n; i++) P->dDdp[i + n * j] = (D[i] - D0[i]) / hp;
     for (int k = 0; k < nm; k++)
       P->dFdp[k + nm * j] = (P->Fw[k] - B->F[k]) / hp;
   }
   tr->residuals += 2 * nm + n;
   P->fd_evals += 2 * nm + n;
+  if (B->pe) { /* the pads' fields of the base state again (T18 rows) */
+    int st = tpjb_system_residual(B->S, &B->map, B->xs, B->vs, t, P->Fw, NULL,
+                                  NULL, P->evw, ctx);
+    if (st < 0) return st;
+    tr->residuals++;
+  }
   return TPJB_SUCCESS;
 }
 
@@ -399,7 +450,7 @@ int tpjb__tr_plant_residual(tpjb_transient *tr, double t, const double *y,
     tr_plant *P = B->plant;
     if (!P) continue;
     double draw[G], hot[G];
-    demand(P, B->ev, NULL, draw, hot);
+    demand(B->S, P, B->ev, NULL, draw, hot);
     const int o = 2 * m + P->a0;
     int st = tpjb_supply_plant_residual(&P->p, P->n, t, y + o, yp + o, draw,
                                         hot, r + o, NULL, NULL, tr->ctx);
@@ -424,7 +475,7 @@ int tpjb__tr_plant_jacobian(tpjb_transient *tr, double t, double cj,
     if (!P) continue;
     const int n = P->n, na = P->na, nm = B->map.n, o = 2 * m + P->a0;
     double draw[G], hot[G];
-    demand(P, B->ev, NULL, draw, hot);
+    demand(B->S, P, B->ev, NULL, draw, hot);
     int st = tpjb_supply_plant_residual(&P->p, n, t, y + o, NULL, draw, hot,
                                         P->R, P->Jx, P->Jd, tr->ctx);
     if (st < 0) return st;
@@ -516,7 +567,7 @@ int tpjb_transient_supply(const tpjb_transient *tr, int b,
   /* the states at the last evaluation */
   st->header_pressure = ih >= 0 ? P->a[ih] : pl->header_pressure;
   double draw[G], hot[G];
-  demand(P, B->ev, NULL, draw, hot);
+  demand(B->S, P, B->ev, NULL, draw, hot);
   const double C = pl->groove_volume / pl->bulk_modulus;
   for (int i = 0; i < n; i++) {
     const double pg = P->pg[i];
@@ -545,4 +596,18 @@ void tpjb_transient_set_plant_differences(tpjb_transient *tr, int on) {
   if (!tr) return;
   for (int b = 0; b < tr->nb; b++)
     if (tr->b[b].plant) tr->b[b].plant->fd = on != 0;
+}
+
+const int *tpjb__tr_plant_upstream(const tpjb_transient *tr, int b, int *n,
+                                   int *y0) {
+  const tr_plant *P = b >= 0 && b < tr->nb ? tr->b[b].plant : NULL;
+  if (!P) return NULL;
+  *n = P->n;
+  *y0 = 2 * tr->m + P->a0;
+  return P->prev;
+}
+
+double tpjb__tr_plant_oil_factor(const tpjb_transient *tr, int b, int pad) {
+  const tr_plant *P = b >= 0 && b < tr->nb ? tr->b[b].plant : NULL;
+  return P ? oil_factor(tr->b[b].S, P, pad) : 1.0;
 }

@@ -55,9 +55,11 @@ int tpjb__tr_bearings_eval(tpjb_transient *tr, const double *z, const double *w,
   for (int b = 0; b < tr->nb; b++) {
     int st = tpjb__tr_bearing_solve(tr, b, z, w, t, W, jac, ctx);
     if (st < 0) return st;
-    if (jac && tr->b[b].plant && (st = tpjb__tr_plant_derivs(tr, b, t, ctx)) < 0)
-      return st;
+    /* T18's sensitivities first: the plant's differences (JFO) evaluate
+     * the films again */
     if (jac && tr->b[b].pe && (st = tpjb__tr_pe_derivs(tr, b, ctx)) < 0)
+      return st;
+    if (jac && tr->b[b].plant && (st = tpjb__tr_plant_derivs(tr, b, t, ctx)) < 0)
       return st;
   }
   return TPJB_SUCCESS;

@@ -272,5 +272,12 @@ int tpjb__tr_plant_jacobian(tpjb_transient *tr, double t, double cj,
                             const double *y, double *Ax);
 /* the rates of a at the sample being emitted (NULL: unknown) */
 void tpjb__tr_plant_sample(tpjb_transient *tr, const double *ap);
+/* bearing b's plant: upstream[g] the pad discharging into groove g (NULL:
+ * no plant), its n grooves and the y index of groove 0's pressure */
+const int *tpjb__tr_plant_upstream(const tpjb_transient *tr, int b, int *n,
+                                   int *y0);
+/* the factor turning pad's films' volumetric flows into the plant's (oil
+ * at the supply density; 1 under HD) */
+double tpjb__tr_plant_oil_factor(const tpjb_transient *tr, int b, int pad);
 
 #endif

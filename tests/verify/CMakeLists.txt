@@ -71,3 +71,5 @@ tpjb_test(verify_transient_plant SOURCES verify_transient_plant.c LABELS verify 
 tpjb_test(verify_transient_blend SOURCES verify_transient_blend.c LABELS unit verify DEPS tpjb_transient tpjb_sundials m)
 tpjb_test(verify_transient_pad_elastic SOURCES verify_transient_pad_elastic.c LABELS verify DEPS tpjb_transient tpjb_input tpjb_sundials tpjb_lapacke)
 tpjb_test(verify_transient_pad_dynamic SOURCES verify_transient_pad_dynamic.c LABELS verify DEPS tpjb_transient tpjb_input tpjb_sundials tpjb_lapacke)
+# T18 with the supply plant (supply.md §6): the whole Jacobian, a header step
+tpjb_test(verify_transient_pad_plant SOURCES verify_transient_pad_plant.c LABELS verify DEPS tpjb_transient tpjb_input tpjb_sundials)
