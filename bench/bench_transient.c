@@ -18,7 +18,12 @@
  *    bodies), released as rigid, 0.05 s, the pads' deformation frozen and
  *    quasi-static (transient.md T18).
  *
- * CASE rigid, jfo, tehd, cb, cb30, full; all (default): all six. REPS
+ *  - plant: a rigid journal with the supply plant's states on
+ *    florence-five-pad (HD) and florence-five-pad-tehd (pads
+ *    quasi-static), 30 x 10, a header step of 200 Pa and a release of
+ *    0.5 um, 0.03 s, the plant's film blocks exact and by differences.
+ *
+ * CASE rigid, jfo, tehd, plant, cb, cb30, full; all (default): all seven. REPS
  * (default 3): the median of that many runs of each case. DURATION_S
  * replaces each case's simulated time. Environment BENCH_SET=KEY=VALUE:
  * one --set override of the rigid journal's case (e.g.
@@ -256,6 +261,65 @@ int main(int argc, char **argv) {
       tpjb_transient_destroy(&T);
     }
     tpjb_bearing_destroy(&b);
+  }
+
+  /* the supply plant's states (supply.md §6): a rigid journal on
+   * florence-five-pad (HD) and florence-five-pad-tehd (the pads
+   * quasi-static, T18), 30 x 10 cells, orifices of 2 mm (3 mm at TEHD)
+   * and drains of 1.5 mm, grooves of 1 l, a header step of 200 Pa from
+   * the static state with the journal released 0.5 um, 0.03 s; the
+   * plant's film blocks from the films' sensitivities and by differences */
+  if (want(list, "plant")) {
+    for (int tehd = 0; tehd < 2; tehd++) {
+      const char *sets[] = {
+          "mesh.circumferential=30", "mesh.axial=10",
+          tehd ? "operating.supply.plant={header_pressure: 1.5 bar, "
+                 "orifice_diameter: 3 mm, drain_diameter: 1.5 mm, "
+                 "groove_volume: 1000 cm^3, tol: 1e-4 Pa}"
+               : "operating.supply.plant={header_pressure: 1.5 bar, "
+                 "orifice_diameter: 2 mm, drain_diameter: 1.5 mm, "
+                 "groove_volume: 1000 cm^3, tol: 1e-4 Pa}"};
+      tpjb_bearing *b = static_bearing(
+          tehd ? "florence-five-pad-tehd" : "florence-five-pad", sets, 3, ctx);
+      if (!b) return fail(ctx);
+      tpjb_supply_plant_params step = tpjb_bearing_case(b)->operating.plant;
+      step.header_pressure += 200.0;
+      for (int fd = 0; fd < 2; fd++) {
+        tpjb_transient *T = NULL;
+        tpjb_transient_params pp;
+        tpjb_transient_params_default(&pp);
+        pp.plant = &step;
+        if (tehd) {
+          pp.pad_elasticity = TPJB_TRANSIENT_PADS_QUASI_STATIC;
+          pp.bearing = b;
+        }
+        if (tpjb_transient_create(tpjb_bearing_system(b), NULL, &pp, ctx, &T))
+          return fail(ctx);
+        tpjb_transient_set_plant_differences(T, fd);
+        double x0[TPJB_SYSTEM_MAX_DOFS];
+        tpjb_transient_base_state(T, x0);
+        x0[0] += 0.5e-6;
+        x0[1] += 0.5e-6;
+        const double t_end = dur > 0.0 ? dur : 0.03;
+        for (int r = 0; r < reps; r++) {
+          if (tpjb_transient_run(T, 0.0, x0, NULL, t_end, 1e-4, NULL, NULL,
+                                 &st, ctx))
+            return fail(ctx);
+          w[r] = st.wall / t_end;
+        }
+        char name[64], what[128];
+        snprintf(name, sizeof name, "transient_plant%s_%s", tehd ? "_tehd" : "",
+                 fd ? "differences" : "exact");
+        snprintf(what, sizeof what, "rigid journal %s with the plant%s, film "
+                 "blocks %s", tehd ? "florence-five-pad-tehd" : "florence-five-pad",
+                 tehd ? ", pads quasi-static" : "",
+                 fd ? "by differences" : "from the sensitivities");
+        report(name, what, 2 * tpjb_transient_n_state(T), bench_median(w, reps),
+               reps, &st, t_end);
+        tpjb_transient_destroy(&T);
+      }
+      tpjb_bearing_destroy(&b);
+    }
   }
 
   /* JFO: plain-journal under mass-conserving cavitation, the film

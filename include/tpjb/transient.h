@@ -146,7 +146,8 @@ typedef struct {
    * face pressures of degree <= 3; at most 28) of a pressure Ritz basis
    * of the pad body (solid.h), algebraic states with the body's reduced
    * stiffness, the thermal part held; and the journal's centrifugal
-   * growth follows the speed. Not with JFO nor a supply plant's states.
+   * growth follows the speed. Not with JFO; with a supply plant's states
+   * (supply.md §6) the groove pressures couple to the modal rows.
    * bearing: the rigid journal's bearing (its TEHD pad bodies; NULL:
    * frozen); a rotor's bearings bring theirs. */
   int pad_elasticity;

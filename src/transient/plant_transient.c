@@ -8,12 +8,16 @@
  * outflow of the pad prev[i] upstream of it (supply.md §1). The coupling's
  * Jacobian blocks: the plant's own dF/da and dF/da' (exact, supply.h), the
  * films' demand D_i = Q_draw,i - Q_hot,i and forces against the groove
- * pressures, and D against the bearing's coordinates and rates, by forward
- * differences of the films at the evaluation of each film Jacobian (the
+ * pressures, and D against the bearing's coordinates and rates, from the
+ * films' sensitivities at the evaluation of each film Jacobian (the
  * Reynolds solution is affine in the edge pressures for a fixed cavitated
- * set, so the pressure differences are exact to round-off; the coordinate
- * ones to O(h)). Kept with the bearing's dF/dx when IDA's Jacobian is
- * reused (T16). Fixed-size work arrays allocated at create. */
+ * set: one more right-hand side per edge on its factor; the edge flows are
+ * linear in p and the face coefficients), by forward differences of the
+ * films where no sensitivity exists (JFO). Kept with the bearing's dF/dx
+ * when IDA's Jacobian is reused (T16). The films' volumetric flows are
+ * turned into oil at the supply density (THD, TEHD), as the static
+ * solve's. Elastic pads (T18): their coupling blocks are pad_elastic.c's.
+ * Work arrays allocated at create. */
 #include <math.h>
 #include <string.h>
 

@@ -262,7 +262,8 @@ void tpjb__tr_plant_start(const tpjb_transient *tr, double *a, double *atol);
 void tpjb__tr_plant_apply(tpjb_transient *tr, int b, const double *a);
 /* the coupling's derivatives at bearing b's evaluation just made (its
  * films' flows and forces against the groove pressures, its flows against
- * its coordinates and rates): finite differences of the films */
+ * its coordinates and rates): from the films' sensitivities (Reynolds
+ * condition), forward differences of the films otherwise (JFO) */
 int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx);
 /* the plants' rows r[2 m ..] at (y, y', t) after the bearings' evaluation */
 int tpjb__tr_plant_residual(tpjb_transient *tr, double t, const double *y,
