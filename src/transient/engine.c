@@ -342,6 +342,7 @@ int tpjb__tr_create(const tr_model *md, const tpjb_transient_params *p,
     for (int c = 2 * m; c < 2 * m + tr->na; c++) { /* the plants' columns */
       tr->Jcp[c] = q;
       q += tpjb__tr_plant_rows(tr, c, tr->Jri + q);
+      q += tpjb__tr_pe_rows(tr, c, tr->Jri + q); /* T18d */
     }
     for (int c = 2 * m + tr->na; c < N; c++) { /* T18 */
       tr->Jcp[c] = q;

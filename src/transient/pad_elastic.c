@@ -297,7 +297,25 @@ int tpjb__tr_pe_rows(const tpjb_transient *tr, int col, sunindextype *rows) {
     }
     return k;
   }
-  if (col < qs) return 0;
+  if (col < qs) { /* a plant's column: a groove pressure's (T18d) */
+    for (int b = 0; b < tr->nb; b++) {
+      const struct tr_pe *P = tr->b[b].pe;
+      int ng = 0, g0 = 0;
+      const int *up = P ? tpjb__tr_plant_upstream(tr, b, &ng, &g0) : NULL;
+      if (!up || col < g0 || col >= g0 + ng) continue;
+      /* the film rows of its leading pad g and of the pad up[g]
+       * discharging into it, ascending */
+      const int g = col - g0;
+      int pads[2] = {g, up[g]}, np = up[g] != g ? 2 : 1;
+      if (np == 2 && pads[1] < pads[0]) pads[0] = up[g], pads[1] = g;
+      for (int a = 0; a < np; a++)
+        for (int e = 0; e < P->nm; e++) {
+          if (rows) rows[k] = P->q0 + (P->dyn ? P->nq : 0) + pads[a] * P->nm + e;
+          k++;
+        }
+    }
+    return k;
+  }
   int b, i, j;
   const struct tr_pe *P = owner(tr, col, &b, &i, &j);
   if (!P) return 0;
@@ -738,12 +756,5 @@ int tpjb__tr_pe_basis(const tpjb_transient *tr, int b,
   *basis = &P->basis;
   *Mq = P->Mq;
   *Cq = P->Cq;
-  return P->nm;
-}
-
-int tpjb__tr_pe_film_rows(const tpjb_transient *tr, int b, int pad, int *row0) {
-  const struct tr_pe *P = b >= 0 && b < tr->nb ? tr->b[b].pe : NULL;
-  if (!P || pad < 0 || pad >= P->np) return 0;
-  *row0 = P->q0 + (P->dyn ? P->nq : 0) + pad * P->nm;
   return P->nm;
 }

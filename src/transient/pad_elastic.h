@@ -17,7 +17,9 @@
 /* the bearings' states: tr->ne and each B->pe (after the plants) */
 int tpjb__tr_pe_create(tpjb_transient *tr, const tr_model *md, tpjb_ctx *ctx);
 void tpjb__tr_pe_destroy(tpjb_transient *tr);
-/* rows of the pe states in column col of J (ascending; rows NULL: count) */
+/* rows of the pe states in column col of J (ascending, after the
+ * structure's and the plants' rows; rows NULL: count): the z and w
+ * columns, the groove pressures' (a plant's: T18d) and the pe states' */
 int tpjb__tr_pe_nnz(const tpjb_transient *tr);
 int tpjb__tr_pe_rows(const tpjb_transient *tr, int col, sunindextype *rows);
 /* IDA's flags (differential: the face's squeeze), start values and
@@ -54,10 +56,6 @@ void tpjb__tr_pe_sample(tpjb_transient *tr, double t, N_Vector yv);
 void tpjb__tr_pe_apply(tpjb_transient *tr, int b, const double *y, double W);
 /* the derivatives at bearing b's evaluation with derivatives just made */
 int tpjb__tr_pe_derivs(tpjb_transient *tr, int b, tpjb_ctx *ctx);
-/* bearing b's pad's film rows (q - Mp (p - p_amb), the u rows with
- * dynamic): returns their count (the modes; 0 without pad elasticity) and
- * the first in row0 */
-int tpjb__tr_pe_film_rows(const tpjb_transient *tr, int b, int pad, int *row0);
 /* the q rows of r after the bearings' evaluation */
 void tpjb__tr_pe_residual(tpjb_transient *tr, const double *y, double *r);
 /* the entries of J (Ax on the pattern) */

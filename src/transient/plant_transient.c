@@ -16,13 +16,13 @@
  * films where no sensitivity exists (JFO). Kept with the bearing's dF/dx
  * when IDA's Jacobian is reused (T16). The films' volumetric flows are
  * turned into oil at the supply density (THD, TEHD), as the static
- * solve's. Elastic pads (T18): their coupling blocks are pad_elastic.c's.
+ * solve's. Elastic pads (T18): their coupling blocks, and those rows of the
+ * groove columns, are pad_elastic.c's.
  * Work arrays allocated at create. */
 #include <math.h>
 #include <string.h>
 
 #include "tpjb/pad.h"
-#include "pad_elastic.h"
 #include "transient_impl.h"
 
 #define G TPJB_SUPPLY_MAX_GROOVES
@@ -205,31 +205,12 @@ void tpjb__tr_plant_destroy(tpjb_transient *tr) {
   }
 }
 
-/* the pads whose film rows see groove g (its leading pad g and the pad
- * prev[g] discharging into it; T18): their count, ascending into pads */
-static int groove_pads(const tr_plant *P, int g, int *pads) {
-  int k = 0;
-  pads[k++] = g;
-  if (P->prev[g] != g) pads[k++] = P->prev[g];
-  if (k == 2 && pads[1] < pads[0]) {
-    const int t = pads[0];
-    pads[0] = pads[1];
-    pads[1] = t;
-  }
-  return k;
-}
-
 int tpjb__tr_plant_nnz(const tpjb_transient *tr) {
   int nnz = 0;
   for (int b = 0; b < tr->nb; b++) {
     const tr_plant *P = tr->b[b].plant;
     if (!P) continue;
     nnz += 3 * P->nls * P->n + P->na * P->na;
-    for (int g = 0; g < P->n; g++) { /* the pads' film rows (T18) */
-      int pads[2], r0 = 0;
-      const int np = groove_pads(P, g, pads);
-      for (int a = 0; a < np; a++) nnz += tpjb__tr_pe_film_rows(tr, b, pads[a], &r0);
-    }
   }
   return nnz;
 }
@@ -260,16 +241,6 @@ int tpjb__tr_plant_rows(const tpjb_transient *tr, int col, sunindextype *rows) {
         if (rows) rows[q] = m + P->ls[a];
     for (int r = 0; r < P->na; r++, q++)
       if (rows) rows[q] = 2 * m + P->a0 + r;
-    if (k < P->n) { /* the film rows of the elastic pads at its edges (T18) */
-      int pads[2];
-      const int np = groove_pads(P, k, pads);
-      for (int a = 0; a < np; a++) {
-        int r0 = 0;
-        const int nr = tpjb__tr_pe_film_rows(tr, b, pads[a], &r0);
-        for (int r = 0; r < nr; r++, q++)
-          if (rows) rows[q] = r0 + r;
-      }
-    }
   }
   return q;
 }
