@@ -146,7 +146,8 @@ typedef struct {
    * face pressures of degree <= 3; at most 28) of a pressure Ritz basis
    * of the pad body (solid.h), algebraic states with the body's reduced
    * stiffness, the thermal part held; and the journal's centrifugal
-   * growth follows the speed. Not with JFO nor a supply plant's states.
+   * growth follows the speed. Not with JFO; with a supply plant's states
+   * (supply.md §6) the groove pressures couple to the modal rows.
    * bearing: the rigid journal's bearing (its TEHD pad bodies; NULL:
    * frozen); a rotor's bearings bring theirs. */
   int pad_elasticity;
@@ -360,6 +361,11 @@ int tpjb_transient_n_grooves(const tpjb_transient *tr, int b);
  * on), for a run continuing another (segments, a checkpoint). */
 void tpjb_transient_plant_states(const tpjb_transient *tr, double *a);
 void tpjb_transient_set_plant_start(tpjb_transient *tr, const double *a);
+/* Verification and benchmarks: the plant rows' film blocks of the
+ * Jacobian by forward differences of the films (on != 0) instead of the
+ * films' sensitivities (default; docs/theory/supply.md §6). The
+ * differences are used anyway where a sensitivity is missing (JFO). */
+void tpjb_transient_set_plant_differences(tpjb_transient *tr, int on);
 /* The TEHD pads' modal states (transient.md T18; 0 without pad
  * elasticity): per bearing in bearing order, its pads' q (pad-major, the
  * modes in the basis' order), with pad_elasticity dynamic then their rates

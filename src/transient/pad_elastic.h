@@ -17,7 +17,9 @@
 /* the bearings' states: tr->ne and each B->pe (after the plants) */
 int tpjb__tr_pe_create(tpjb_transient *tr, const tr_model *md, tpjb_ctx *ctx);
 void tpjb__tr_pe_destroy(tpjb_transient *tr);
-/* rows of the pe states in column col of J (ascending; rows NULL: count) */
+/* rows of the pe states in column col of J (ascending, after the
+ * structure's and the plants' rows; rows NULL: count): the z and w
+ * columns, the groove pressures' (a plant's: T18d) and the pe states' */
 int tpjb__tr_pe_nnz(const tpjb_transient *tr);
 int tpjb__tr_pe_rows(const tpjb_transient *tr, int col, sunindextype *rows);
 /* IDA's flags (differential: the face's squeeze), start values and

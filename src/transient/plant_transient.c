@@ -8,12 +8,17 @@
  * outflow of the pad prev[i] upstream of it (supply.md §1). The coupling's
  * Jacobian blocks: the plant's own dF/da and dF/da' (exact, supply.h), the
  * films' demand D_i = Q_draw,i - Q_hot,i and forces against the groove
- * pressures, and D against the bearing's coordinates and rates, by forward
- * differences of the films at the evaluation of each film Jacobian (the
+ * pressures, and D against the bearing's coordinates and rates, from the
+ * films' sensitivities at the evaluation of each film Jacobian (the
  * Reynolds solution is affine in the edge pressures for a fixed cavitated
- * set, so the pressure differences are exact to round-off; the coordinate
- * ones to O(h)). Kept with the bearing's dF/dx when IDA's Jacobian is
- * reused (T16). Fixed-size work arrays allocated at create. */
+ * set: one more right-hand side per edge on its factor; the edge flows are
+ * linear in p and the face coefficients), by forward differences of the
+ * films where no sensitivity exists (JFO). Kept with the bearing's dF/dx
+ * when IDA's Jacobian is reused (T16). The films' volumetric flows are
+ * turned into oil at the supply density (THD, TEHD), as the static
+ * solve's. Elastic pads (T18): their coupling blocks, and those rows of the
+ * groove columns, are pad_elastic.c's.
+ * Work arrays allocated at create. */
 #include <math.h>
 #include <string.h>
 
@@ -42,6 +47,14 @@ typedef struct tr_plant {
   double dFdp[ND * G];         /* the bearing's F_k against p_j: [k + nmap j] */
   double dDdp[G * G];          /* D_i against p_j: [i + n j] */
   double dDdx[G * ND], dDdv[G * ND]; /* D_i against x_k, v_k: [i + n k] */
+  /* each pad's pressure response to its leading and trailing edge
+   * pressures at the last film Jacobian (cells: [nc (2 pad + edge)]), valid
+   * when exact (the Reynolds condition's sensitivities; else the
+   * differences above) */
+  double *dpe;
+  int nc, exact;
+  int fd;                      /* differences wanted (verification) */
+  long fd_evals;               /* film evaluations of the differences */
   /* work */
   double Fw[ND], xw[ND], vw[ND];
   double R[NS], Jx[NS * NS], Jd[NS * NS];
@@ -71,11 +84,23 @@ static void upstream_of(const tpjb_system *S, int n, int *prev) {
   }
 }
 
+/* pad i's volumetric flows as oil at the supply density (the static
+ * solve's leading_edge_oil, trailing_edge_oil, supply.md §3): the films'
+ * flows are volumes at their mean density (THD, TEHD), mass flows over
+ * the supply density here; 1 under HD (one density) */
+static double oil_factor(const tpjb_system *S, const tr_plant *P, int i) {
+  const double rv = tpjb_pad_flow_density(tpjb_system_pad(S, i));
+  return rv > 0.0 && P->p.rho > 0.0 ? rv / P->p.rho : 1.0;
+}
+
 /* the films' net demand of each groove from pad evaluations ev */
-static void demand(const tr_plant *P, const tpjb_pad_eval *ev, double *D,
-                   double *draw, double *hot) {
+static void demand(const tpjb_system *S, const tr_plant *P,
+                   const tpjb_pad_eval *ev, double *D, double *draw,
+                   double *hot) {
   for (int i = 0; i < P->n; i++) {
-    const double dr = ev[i].flow_lead, ho = ev[P->prev[i]].flow_trail;
+    const int u = P->prev[i];
+    const double dr = ev[i].flow_lead * oil_factor(S, P, i);
+    const double ho = ev[u].flow_trail * oil_factor(S, P, u);
     if (D) D[i] = dr - ho;
     if (draw) draw[i] = dr;
     if (hot) hot[i] = ho;
@@ -115,6 +140,13 @@ int tpjb__tr_plant_create(tpjb_transient *tr, const tr_model *md,
     B->plant = P;
     P->evw = tpjb_calloc(ctx, (size_t)n, sizeof(tpjb_pad_eval));
     if (!P->evw) return TPJB_ERR_NOMEM;
+    for (int i = 0; i < n; i++) {
+      int fnx = 0, fnz = 0;
+      tpjb_film_size(tpjb_pad_film(tpjb_system_pad(B->S, i)), &fnx, &fnz);
+      if (fnx * fnz > P->nc) P->nc = fnx * fnz;
+    }
+    P->dpe = tpjb_calloc(ctx, (size_t)2 * n * (size_t)P->nc, sizeof(double));
+    if (!P->dpe) return TPJB_ERR_NOMEM;
     P->p = *pl;
     P->n = n;
     P->na = tpjb_supply_plant_size(pl, n);
@@ -167,6 +199,7 @@ void tpjb__tr_plant_destroy(tpjb_transient *tr) {
       tpjb_pad_set_edge_pressures(tpjb_system_pad(tr->b[b].S, i), P->lead0[i],
                                   P->trail0[i]);
     tpjb_free(tr->actx, P->evw);
+    tpjb_free(tr->actx, P->dpe);
     tpjb_free(tr->actx, P);
     tr->b[b].plant = NULL;
   }
@@ -176,7 +209,8 @@ int tpjb__tr_plant_nnz(const tpjb_transient *tr) {
   int nnz = 0;
   for (int b = 0; b < tr->nb; b++) {
     const tr_plant *P = tr->b[b].plant;
-    if (P) nnz += 3 * P->nls * P->n + P->na * P->na;
+    if (!P) continue;
+    nnz += 3 * P->nls * P->n + P->na * P->na;
   }
   return nnz;
 }
@@ -241,13 +275,99 @@ void tpjb__tr_plant_apply(tpjb_transient *tr, int b, const double *a) {
   set_edges(B->S, P, P->pg);
 }
 
+/* pad k's flow changes fl (lead, trail) into the demands' column col
+ * (D_i = lead of pad i - trail of pad prev[i]) */
+static void add_flows(const tpjb_system *S, const tr_plant *P, int k,
+                      const double *fl, double *col) {
+  const double f = oil_factor(S, P, k);
+  col[k] += f * fl[0];
+  for (int i = 0; i < P->n; i++)
+    if (P->prev[i] == k) col[i] -= f * fl[1];
+}
+
+/* The coupling's derivatives from the films' sensitivities at the
+ * evaluation with derivatives just made: the flows are linear in p and in
+ * the face coefficients, the pressure affine in the edge pressures (one
+ * more right-hand side per edge on the Reynolds factor). Returns 1 when a
+ * sensitivity is missing (JFO, or a coordinate without its pressure
+ * sensitivity): the differences are used instead. */
+static int exact_derivs(tpjb_transient *tr, tr_bearing *B, tr_plant *P,
+                        tpjb_ctx *ctx) {
+  const int n = P->n, nm = B->map.n;
+  const tpjb_pad_conditions *cond = tpjb_system_conditions(B->S);
+  if (cond->cavitation == TPJB_PAD_CAVITATION_JFO) return 1;
+  for (int k = 0; k < n; k++) {
+    const tpjb_pad *pd = tpjb_system_pad(B->S, k);
+    for (int v = 0; v < nm; v++) {
+      const int pv = B->map.dof[v].pad, l = B->map.dof[v].kind;
+      if (pv >= 0 && pv != k) continue;
+      if (!tpjb_pad_pressure_sensitivity(pd, l) ||
+          !tpjb_pad_pressure_rate_sensitivity(pd, l))
+        return 1;
+    }
+  }
+  memset(P->dDdx, 0, sizeof(double) * (size_t)n * nm);
+  memset(P->dDdv, 0, sizeof(double) * (size_t)n * nm);
+  memset(P->dDdp, 0, sizeof(double) * (size_t)n * n);
+  memset(P->dFdp, 0, sizeof(double) * (size_t)nm * n);
+  for (int k = 0; k < n; k++) {
+    tpjb_pad *pd = tpjb_system_pad(B->S, k);
+    double fl[3];
+    int st;
+    /* the coordinates (the thickness and the pressure's response) and the
+     * rates (the pressure's response only) */
+    for (int v = 0; v < nm; v++) {
+      const int pv = B->map.dof[v].pad, l = B->map.dof[v].kind;
+      if (pv >= 0 && pv != k) continue;
+      st = tpjb_pad_flow_response(pd, cond, l, NULL,
+                                  tpjb_pad_pressure_sensitivity(pd, l), 0.0,
+                                  0.0, fl, ctx);
+      if (st < 0) return st;
+      add_flows(B->S, P, k, fl, P->dDdx + (size_t)n * v);
+      st = tpjb_pad_flow_response(pd, cond, -1, NULL,
+                                  tpjb_pad_pressure_rate_sensitivity(pd, l),
+                                  0.0, 0.0, fl, ctx);
+      if (st < 0) return st;
+      add_flows(B->S, P, k, fl, P->dDdv + (size_t)n * v);
+    }
+    /* the edges: the leading one is groove k, the trailing one every
+     * groove j with prev[j] = k */
+    for (int e = 0; e < 2; e++) {
+      double dQ[TPJB_Q_COUNT];
+      double *dp = P->dpe + (size_t)P->nc * (2 * k + e);
+      st = tpjb_pad_edge_sensitivity(pd, e == 0, e == 1, dp, dQ, ctx);
+      if (st < 0) return st;
+      st = tpjb_pad_flow_response(pd, cond, -1, NULL, dp, e == 0, e == 1, fl,
+                                  ctx);
+      if (st < 0) return st;
+      for (int j = 0; j < n; j++) {
+        if (e == 0 ? j != k : P->prev[j] != k) continue;
+        add_flows(B->S, P, k, fl, P->dDdp + (size_t)n * j);
+        for (int v = 0; v < nm; v++) {
+          const int pv = B->map.dof[v].pad;
+          if (pv < 0 || pv == k) P->dFdp[v + nm * j] += dQ[B->map.dof[v].kind];
+        }
+      }
+    }
+  }
+  return 0;
+}
+
 int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
   tr_bearing *B = &tr->b[b];
   tr_plant *P = B->plant;
   if (!P) return TPJB_SUCCESS;
   const int n = P->n, nm = B->map.n;
+  if (!P->fd) {
+    const int ex = exact_derivs(tr, B, P, ctx);
+    if (ex < 0) return ex;
+    P->exact = ex == 0;
+    if (P->exact) return TPJB_SUCCESS;
+  } else {
+    P->exact = 0;
+  }
   double D0[G], D[G];
-  demand(P, B->ev, D0, NULL, NULL);
+  demand(B->S, P, B->ev, D0, NULL, NULL);
   const double eps = 1.4901161193847656e-08; /* sqrt(DBL_EPSILON) */
   const double W = fabs(tpjb_system_conditions(B->S)->omega);
   memcpy(P->xw, B->xs, sizeof(double) * (size_t)nm);
@@ -265,7 +385,7 @@ int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
                                   NULL, P->evw, ctx);
     z[kk] = z0;
     if (st < 0) return st;
-    demand(P, P->evw, D, NULL, NULL);
+    demand(B->S, P, P->evw, D, NULL, NULL);
     double *dst = rate ? P->dDdv : P->dDdx;
     for (int i = 0; i < n; i++) dst[i + n * kk] = (D[i] - D0[i]) / hh;
   }
@@ -281,12 +401,19 @@ int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx) {
     pw[j] = P->pg[j];
     set_edges(B->S, P, pw);
     if (st < 0) return st;
-    demand(P, P->evw, D, NULL, NULL);
+    demand(B->S, P, P->evw, D, NULL, NULL);
     for (int i = 0; i < n; i++) P->dDdp[i + n * j] = (D[i] - D0[i]) / hp;
     for (int k = 0; k < nm; k++)
       P->dFdp[k + nm * j] = (P->Fw[k] - B->F[k]) / hp;
   }
   tr->residuals += 2 * nm + n;
+  P->fd_evals += 2 * nm + n;
+  if (B->pe) { /* the pads' fields of the base state again (T18 rows) */
+    int st = tpjb_system_residual(B->S, &B->map, B->xs, B->vs, t, P->Fw, NULL,
+                                  NULL, P->evw, ctx);
+    if (st < 0) return st;
+    tr->residuals++;
+  }
   return TPJB_SUCCESS;
 }
 
@@ -298,7 +425,7 @@ int tpjb__tr_plant_residual(tpjb_transient *tr, double t, const double *y,
     tr_plant *P = B->plant;
     if (!P) continue;
     double draw[G], hot[G];
-    demand(P, B->ev, NULL, draw, hot);
+    demand(B->S, P, B->ev, NULL, draw, hot);
     const int o = 2 * m + P->a0;
     int st = tpjb_supply_plant_residual(&P->p, P->n, t, y + o, yp + o, draw,
                                         hot, r + o, NULL, NULL, tr->ctx);
@@ -323,7 +450,7 @@ int tpjb__tr_plant_jacobian(tpjb_transient *tr, double t, double cj,
     if (!P) continue;
     const int n = P->n, na = P->na, nm = B->map.n, o = 2 * m + P->a0;
     double draw[G], hot[G];
-    demand(P, B->ev, NULL, draw, hot);
+    demand(B->S, P, B->ev, NULL, draw, hot);
     int st = tpjb_supply_plant_residual(&P->p, n, t, y + o, NULL, draw, hot,
                                         P->R, P->Jx, P->Jd, tr->ctx);
     if (st < 0) return st;
@@ -415,7 +542,7 @@ int tpjb_transient_supply(const tpjb_transient *tr, int b,
   /* the states at the last evaluation */
   st->header_pressure = ih >= 0 ? P->a[ih] : pl->header_pressure;
   double draw[G], hot[G];
-  demand(P, B->ev, NULL, draw, hot);
+  demand(B->S, P, B->ev, NULL, draw, hot);
   const double C = pl->groove_volume / pl->bulk_modulus;
   for (int i = 0; i < n; i++) {
     const double pg = P->pg[i];
@@ -438,4 +565,24 @@ int tpjb_transient_supply(const tpjb_transient *tr, int b,
   st->converged = 1;
   st->transient = 1;
   return TPJB_SUCCESS;
+}
+
+void tpjb_transient_set_plant_differences(tpjb_transient *tr, int on) {
+  if (!tr) return;
+  for (int b = 0; b < tr->nb; b++)
+    if (tr->b[b].plant) tr->b[b].plant->fd = on != 0;
+}
+
+const int *tpjb__tr_plant_upstream(const tpjb_transient *tr, int b, int *n,
+                                   int *y0) {
+  const tr_plant *P = b >= 0 && b < tr->nb ? tr->b[b].plant : NULL;
+  if (!P) return NULL;
+  *n = P->n;
+  *y0 = 2 * tr->m + P->a0;
+  return P->prev;
+}
+
+double tpjb__tr_plant_oil_factor(const tpjb_transient *tr, int b, int pad) {
+  const tr_plant *P = b >= 0 && b < tr->nb ? tr->b[b].plant : NULL;
+  return P ? oil_factor(tr->b[b].S, P, pad) : 1.0;
 }

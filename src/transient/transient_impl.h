@@ -283,7 +283,8 @@ void tpjb__tr_plant_start(const tpjb_transient *tr, double *a, double *atol);
 void tpjb__tr_plant_apply(tpjb_transient *tr, int b, const double *a);
 /* the coupling's derivatives at bearing b's evaluation just made (its
  * films' flows and forces against the groove pressures, its flows against
- * its coordinates and rates): finite differences of the films */
+ * its coordinates and rates): from the films' sensitivities (Reynolds
+ * condition), forward differences of the films otherwise (JFO) */
 int tpjb__tr_plant_derivs(tpjb_transient *tr, int b, double t, tpjb_ctx *ctx);
 /* the plants' rows r[2 m ..] at (y, y', t) after the bearings' evaluation */
 int tpjb__tr_plant_residual(tpjb_transient *tr, double t, const double *y,
@@ -293,5 +294,12 @@ int tpjb__tr_plant_jacobian(tpjb_transient *tr, double t, double cj,
                             const double *y, double *Ax);
 /* the rates of a at the sample being emitted (NULL: unknown) */
 void tpjb__tr_plant_sample(tpjb_transient *tr, const double *ap);
+/* bearing b's plant: upstream[g] the pad discharging into groove g (NULL:
+ * no plant), its n grooves and the y index of groove 0's pressure */
+const int *tpjb__tr_plant_upstream(const tpjb_transient *tr, int b, int *n,
+                                   int *y0);
+/* the factor turning pad's films' volumetric flows into the plant's (oil
+ * at the supply density; 1 under HD) */
+double tpjb__tr_plant_oil_factor(const tpjb_transient *tr, int b, int pad);
 
 #endif
