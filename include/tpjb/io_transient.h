@@ -125,10 +125,10 @@ typedef struct {
                               (TPJB_TRANSIENT_FULL, _CRAIG_BAMPTON) */
   double reduction_cutoff; /* rad/s; 0 (default): 3 x the highest speed */
   tpjb_io_transient_thermal thermal; /* transient.thermal */
-  int film_model;          /* TPJB_TRANSIENT_FILM_EXACT (default) or
-                              _EXPANSION (transient.md T17) */
+  int film_model;          /* TPJB_TRANSIENT_FILM_EXPANSION (default) or
+                              _EXACT (transient.md T17) */
   double film_tol;         /* the expansion's tolerance; 0 (default):
-                              10 rtol */
+                              rtol */
   int pad_elasticity;      /* TPJB_TRANSIENT_PADS_FROZEN (default),
                               _QUASI_STATIC or _DYNAMIC (transient.md T18) */
   double pad_damping_ratio; /* the pads' modal damping ratio (dynamic;
@@ -269,6 +269,11 @@ typedef struct {
   long steps, rejected, residuals, jacobians, factorizations;
   long jacobians_reused; /* Jacobian requests answered with kept film
                             derivatives (transient.h jacobians_reused) */
+  /* the film expansion's counters (transient.h film_expanded,
+   * film_refreshes, film_checks) and its largest measured error over
+   * film_tol (the largest of the segments'; 0: none measured) */
+  long film_expanded, film_refreshes, film_checks;
+  double film_error;
   double wall;          /* s, wall time of the segments so far */
   /* JFO fill-fraction histories (reynolds.md J7; tpjb_pad_history): n_hist
    * pads (0: none), pad i committed at hist_t[i] on hist_cells[i] cells,
@@ -545,6 +550,9 @@ typedef struct {
   double simulated, wall;        /* s */
   long steps, rejected, residuals, jacobians, factorizations, samples;
   long jacobians_reused;
+  long film_expanded, film_refreshes, film_checks; /* T17 (checkpoint's) */
+  double film_error;             /* T17: over film_tol; 0: none measured */
+  double film_tol;               /* T17: the tolerance in use */
   long segments;                 /* integrated by this process */
   int resumed;                   /* 1: continued from a checkpoint */
   int stopped;                   /* 1: stopped (interrupt) before the end */

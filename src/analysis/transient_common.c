@@ -14,7 +14,9 @@ void tpjb__transient_params_of(const tpjb_io_transient *t, tpjb_transient_params
   tp->rtol = t->rtol;
   tp->atol = t->atol;
   tp->film_model = t->film_model; /* T17 */
-  tp->film_tol = t->film_tol;
+  /* a case's expansion tolerance: rtol unless given (T17, "The default";
+   * the API's film_tol <= 0 is 10 rtol) */
+  tp->film_tol = t->film_tol > 0.0 ? t->film_tol : t->rtol;
   tp->pad_elasticity = t->pad_elasticity; /* T18 */
   tp->pad_damping_ratio = t->pad_damping_ratio;
   tp->journal_mass = t->journal_mass; /* the rigid journal's; a rotor's unused */
@@ -210,6 +212,10 @@ int tpjb__transient_commit(tpjb__transient_run *a, const tpjb_transient_stats *t
   k->residuals += ts->residuals; /* the samples' evaluations included */
   k->jacobians += ts->jacobians;
   k->jacobians_reused += ts->jacobians_reused;
+  k->film_expanded += ts->film_expanded; /* T17 */
+  k->film_refreshes += ts->film_refreshes;
+  k->film_checks += ts->film_checks;
+  k->film_error = fmax(k->film_error, ts->film_error);
   k->factorizations += ts->factorizations;
   k->wall += ts->wall;
   if (a->n_ring > 0)
@@ -344,6 +350,11 @@ void tpjb__transient_doc_fill(tpjb__transient_run *a, const tpjb_case *c, int st
   d->residuals = a->ck.residuals;
   d->jacobians = a->ck.jacobians;
   d->jacobians_reused = a->ck.jacobians_reused;
+  d->film_expanded = a->ck.film_expanded; /* T17 */
+  d->film_refreshes = a->ck.film_refreshes;
+  d->film_checks = a->ck.film_checks;
+  d->film_error = a->ck.film_error;
+  d->film_tol = a->t.film_tol > 0.0 ? a->t.film_tol : a->t.rtol;
   d->factorizations = a->ck.factorizations;
   d->samples = a->k_last + 1;
   d->segments = segments;

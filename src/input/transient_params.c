@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "tpjb/io_transient.h"
+#include "tpjb/transient.h"
 
 void tpjb_io_transient_default(tpjb_io_transient *t) {
   memset(t, 0, sizeof *t);
@@ -22,6 +23,10 @@ void tpjb_io_transient_default(tpjb_io_transient *t) {
   t->max_steps = 20000;
   t->rotor_reduction = 1;
   t->reduction_cutoff = 0.0;
+  /* the films between exact solves: the expansion about the orbit's
+   * centre, its tolerance rtol (transient.md T17, "The default") */
+  t->film_model = TPJB_TRANSIENT_FILM_EXPANSION;
+  t->film_tol = 0.0;
 }
 
 double tpjb_io_transient_speed_at(const tpjb_io_transient *t, double tt) {

@@ -11,6 +11,7 @@
 
 #include "output_impl.h"
 #include "tpjb/io_transient.h"
+#include "tpjb/transient.h"
 
 #define RAD2DEG (180.0 / TPJB_PI)
 #define RPM(w) ((w) * 60.0 / (2.0 * TPJB_PI))
@@ -73,6 +74,11 @@ int tpjb_io_transient_checkpoint_write(const char *dir,
                 "jacobians_reused", (json_int_t)k->jacobians_reused,
                 "factorizations", (json_int_t)k->factorizations, "wall_s",
                 k->wall));
+  json_t *so = json_object_get(o, "stats"); /* the film expansion's (T17) */
+  json_object_set_new(so, "film_expanded", json_integer(k->film_expanded));
+  json_object_set_new(so, "film_renewals", json_integer(k->film_refreshes));
+  json_object_set_new(so, "film_checks", json_integer(k->film_checks));
+  json_object_set_new(so, "film_error", json_real(k->film_error));
   if (k->n_hist > 0) {
     json_t *hs = json_array();
     const double *h = k->hist;
@@ -152,6 +158,11 @@ int tpjb_io_transient_checkpoint_read(const char *dir,
     k->factorizations =
         (long)json_integer_value(json_object_get(s, "factorizations"));
     k->wall = json_number_value(json_object_get(s, "wall_s"));
+    /* the film expansion's (T17; absent from an older checkpoint: 0) */
+    k->film_expanded = (long)json_integer_value(json_object_get(s, "film_expanded"));
+    k->film_refreshes = (long)json_integer_value(json_object_get(s, "film_renewals"));
+    k->film_checks = (long)json_integer_value(json_object_get(s, "film_checks"));
+    k->film_error = json_number_value(json_object_get(s, "film_error"));
   }
   json_t *hs = json_object_get(o, "jfo_history");
   if (!bad && hs) {
@@ -288,6 +299,21 @@ char *tpjb_io_transient_json(const tpjb_io_transient_doc *d, tpjb_ctx *ctx) {
   json_object_set_new(tr, "jacobians", json_integer(d->jacobians));
   json_object_set_new(tr, "jacobians_reused", json_integer(d->jacobians_reused));
   json_object_set_new(tr, "factorizations", json_integer(d->factorizations));
+  { /* the films between exact solves (transient.md T17) */
+    const int ex = d->t->film_model == TPJB_TRANSIENT_FILM_EXPANSION;
+    json_t *fm = json_object();
+    json_object_set_new(fm, "model", json_string(ex ? "expansion" : "exact"));
+    json_object_set_new(fm, "tolerance", ex ? num(d->film_tol) : json_null());
+    json_object_set_new(fm, "expanded_residuals", json_integer(d->film_expanded));
+    json_object_set_new(fm, "renewals", json_integer(d->film_refreshes));
+    json_object_set_new(fm, "checks", json_integer(d->film_checks));
+    /* the largest error measured at an exact solve, over the tolerance;
+     * null when none was measured (exact films, or no check yet) */
+    json_object_set_new(fm, "largest_error",
+                        ex && d->film_checks + d->film_refreshes > 0 ? num(d->film_error)
+                                                                     : json_null());
+    json_object_set_new(tr, "films", fm);
+  }
   json_object_set_new(tr, "samples", json_integer(d->samples));
   json_object_set_new(tr, "segments", json_integer(d->segments));
   json_object_set_new(tr, "resumed", json_boolean(d->resumed));

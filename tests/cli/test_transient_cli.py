@@ -69,12 +69,20 @@ with open(os.path.join(A, "summary.json")) as f:
     check(json.load(f)["transient"]["final"] == tr["final"], "summary.json == --json")
 check(tr["simulated_s"] == 0.05 and tr["samples"] == 501 and not tr["stopped"],
       "simulated %s s, %s samples" % (tr["simulated_s"], tr["samples"]))
-check(tr["steps"] > 100 and tr["film_solves"] > tr["steps"] and tr["jacobians"] > 0,
-      "counters %s" % tr)
-# the integrator's Jacobian requests mostly answered with kept derivatives
-# (docs/theory/transient.md T16): fewer film Jacobians than reuses here
-check(tr.get("jacobians_reused", 0) > tr["jacobians"],
-      "jacobians %s, reused %s" % (tr["jacobians"], tr.get("jacobians_reused")))
+check(tr["steps"] > 100 and tr["jacobians"] > 0, "counters %s" % tr)
+# the default films between exact solves: the expansion (transient.md T17)
+# at the tolerance rtol; IDA's residuals answered by it, the exact solves
+# (film_solves) the samples' and its checks, its renewals in `jacobians`
+# (the exact path's Jacobian reuse, T16, is verify_transient_jacobian's)
+fm = tr["films"]
+check(fm["model"] == "expansion" and fm["tolerance"] == tr["rtol"],
+      "films %s" % fm)
+check(fm["expanded_residuals"] > tr["steps"] and fm["renewals"] >= 1 and
+      fm["renewals"] <= tr["jacobians"] and fm["checks"] >= 1 and
+      0.0 <= fm["largest_error"] < 10.0, "films %s, counters %s" % (fm, tr))
+check(tr["film_solves"] < tr["steps"] + tr["samples"],
+      "exact solves %s against %s steps + %s samples" % (tr["film_solves"], tr["steps"],
+                                                          tr["samples"]))
 h = dump(os.path.join(A, "transient.h5"))
 n = 501
 want = {"/time": "s", "/speed_rpm": "rpm", "/bearings/journal/journal_x": "m",
