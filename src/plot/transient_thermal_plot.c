@@ -8,7 +8,10 @@
  * the window's 1x vector and of the hot spot's dT vector in the rotor
  * frame, start and end marked). A rotor case's transient.h5 holds a
  * series per bearing (/bearings/<name>/): each bearing's figures, named
- * <figure>_<name>, its name in the titles. */
+ * <figure>_<name>, its name in the titles; with the rotating journals
+ * (the Morton loop, thermal_transient.md §12) one rotor figure more,
+ * thermal_rotor_morton (the bow's equivalent unbalance per bearing and the
+ * rotor's 1x amplitude at the response nodes against time). */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -136,15 +139,38 @@ static int draw_temperatures(const char *dir, const char *ext, const series *S,
   return tpjb__pic_end(&p, ctx);
 }
 
-/* One panel of a single series v (scaled) between y0 and y1 of the page,
- * its range its own, in colour col (xlab: the time axis labelled). */
+/* One panel between y0 and y1 of the page of the m series v + j (a row
+ * `stride` values, scaled), their range their own, series j in colour
+ * col + j (xlab: the time axis labelled); x1 < 0.95 leaves room for a
+ * legend. */
+static void panel_of(const series *S, const double *v, long stride, long m, double scale,
+                     double x1, double y0, double y1, const char *ylab, int xlab,
+                     const char *title, int col) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (long j = 0; j < m; j++) range(v + j, S->n, stride, scale, &lo, &hi);
+  finish_range(&lo, &hi);
+  axes(S, 0.12, x1, y0, y1, lo, hi, ylab, xlab, title);
+  for (long j = 0; j < m; j++) line(S, v + j, stride, scale, 0.0, col + (int)j, 1, 1.5);
+}
+
+/* One series v (scaled) across the page in colour col. */
 static void panel(const series *S, const double *v, double scale, double y0, double y1,
                   const char *ylab, int xlab, const char *title, int col) {
-  double lo = INFINITY, hi = -INFINITY;
-  range(v, S->n, 1, scale, &lo, &hi);
-  finish_range(&lo, &hi);
-  axes(S, 0.12, 0.95, y0, y1, lo, hi, ylab, xlab, title);
-  line(S, v, 1, scale, 0.0, col, 1, 1.5);
+  panel_of(S, v, 1, 1, scale, 0.95, y0, y1, ylab, xlab, title, col);
+}
+
+/* The legend of m lines (colour col + j, label j of lab, 32 characters a
+ * label) right of x0, from the top of [y0, y1] down. */
+static void legend(double x0, double y0, double y1, long m, const char (*lab)[32], int col) {
+  plvpor(x0, 0.99, y0, y1);
+  plwind(0, 1, 0, 1);
+  plschr(0, 0.7);
+  for (long j = 0; j < m; j++) {
+    const double yy = 0.92 - 0.12 * (double)j;
+    tpjb__plot_legend_swatch(0.05, 0.3, yy, col + (int)j);
+    plptex(0.35, yy, 1, 0, 0, lab[j]);
+  }
+  plschr(0, 1.0);
 }
 
 static int draw_film(const char *dir, const char *ext, const series *S, tpjb_ctx *ctx) {
@@ -273,6 +299,94 @@ int tpjb__thermal_transient_kind(const char *dir, const tpjb_io_transient_layout
   return kind;
 }
 
+/* The drawing buffers (px, py: a point a sample, at least 80), the time
+ * axis (s, min or h) and DIR/plots. */
+static int page_setup(const char *dir, series *S, tpjb_ctx *ctx) {
+  const size_t m = (size_t)(S->n > 80 ? S->n : 80);
+  S->px = malloc(sizeof *S->px * m);
+  S->py = malloc(sizeof *S->py * m);
+  if (!S->px || !S->py) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "plots: out of memory");
+  const double T = S->t[S->n - 1];
+  S->tscale = T > 7200.0 ? 3600.0 : T > 600.0 ? 60.0 : 1.0;
+  S->tlab = T > 7200.0 ? "time (h)" : T > 600.0 ? "time (min)" : "time (s)";
+  char sub[1200];
+  snprintf(sub, sizeof sub, "%s/plots", dir);
+  return tpjb__ensure_dir(sub, ctx);
+}
+
+/* The time and its row count into S (at least 2 rows). */
+static int load_time(const char *dir, series *S, tpjb_ctx *ctx) {
+  long cols = 0;
+  int st = tpjb_io_transient_h5_load(dir, "time", &S->t, &S->n, &cols, ctx);
+  if (!st && S->n < 2)
+    st = TPJB_ERROR(ctx, TPJB_ERR_IO, "%s/transient.h5: fewer than 2 samples to plot", dir);
+  return st;
+}
+
+/* The rotor case's Morton loop (thermal_transient.md §12):
+ * thermal_rotor_morton, the bow's equivalent unbalance per bearing (its
+ * magnitude, g mm: bow_unbalance's first column) and the rotor's 1x
+ * amplitude at the response nodes (um: /rotor/response_1x, the nodes'
+ * axial positions /rotor/response_at) against time. */
+static int draw_rotor_morton(const char *dir, const char *ext, const series *S,
+                             const double *bow, long nb, const char (*bl)[32],
+                             const double *resp, long nr, const char (*rl)[32],
+                             tpjb_ctx *ctx) {
+  tpjb__pic p;
+  int st = tpjb__pic_begin(&p, dir, "thermal_rotor_morton", ext, ctx);
+  if (st) return st;
+  pladv(0);
+  panel_of(S, bow, nb, nb, 1e6, 0.80, 0.56, 0.90, "bow unbalance (g mm)", 0,
+           "Morton loop: the thermal bow's unbalance, the rotor's 1x amplitude", 2);
+  legend(0.82, 0.56, 0.90, nb, bl, 2);
+  panel_of(S, resp, nr, nr, 1e6, 0.80, 0.11, 0.45, "1x amplitude (um)", 1, NULL, 2);
+  legend(0.82, 0.11, 0.45, nr, rl, 2);
+  return tpjb__pic_end(&p, ctx);
+}
+
+static int rotor_plots(const char *dir, unsigned formats, const tpjb_io_transient_layout *lay,
+                       tpjb_ctx *ctx) {
+  series S;
+  memset(&S, 0, sizeof S);
+  const long nb = lay->n_bearings;
+  long nr = 0, c = 0;
+  double *bow = NULL, *one = NULL, *resp = NULL, *at = NULL;
+  char bl[TPJB_IO_TRANSIENT_MAX_BEARINGS][32], nm[128];
+  int st = load_time(dir, &S, ctx);
+  if (!st) {
+    bow = malloc(sizeof *bow * (size_t)(S.n * nb));
+    if (!bow) st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "plots: out of memory");
+  }
+  for (long b = 0; b < nb && !st; b++) { /* the magnitudes, time x bearings */
+    st = load(dir, ds(nm, sizeof nm, lay->bearing[b], "thermal/bow_unbalance"), S.n, 2, &one,
+              ctx);
+    for (long k = 0; k < S.n && !st; k++) bow[k * nb + b] = one[2 * k];
+    free(one);
+    one = NULL;
+    snprintf(bl[b], sizeof bl[b], "%s", lay->bearing[b]);
+  }
+  if (!st) st = tpjb_io_transient_h5_load(dir, "rotor/response_1x", &resp, &c, &nr, ctx);
+  if (!st && (c != S.n || nr < 1 || nr > 16))
+    st = TPJB_ERROR(ctx, TPJB_ERR_IO, "%s/transient.h5: /rotor/response_1x has %ld x %ld "
+                                      "values, expected %ld x 1..16",
+                    dir, c, nr, S.n);
+  if (!st) st = load(dir, "rotor/response_at", nr, 1, &at, ctx);
+  char rl[16][32];
+  for (long j = 0; j < nr && !st; j++) snprintf(rl[j], sizeof rl[j], "z = %.4g m", at[j]);
+  if (!st) st = page_setup(dir, &S, ctx);
+  for (int fmt = 0; fmt < 2 && !st; fmt++)
+    if (formats & (1u << fmt))
+      st = draw_rotor_morton(dir, fmt == 0 ? "png" : "svg", &S, bow, nb,
+                             (const char(*)[32])bl, resp, nr, (const char(*)[32])rl, ctx);
+  free(S.t);
+  free(S.px);
+  free(S.py);
+  free(bow);
+  free(resp);
+  free(at);
+  return st;
+}
+
 /* One bearing's figures from its series /bearings/<name>/ (suffix and
  * who: the figures' names and titles). */
 static int bearing_plots(const char *dir, unsigned formats, int rotating, const char *name,
@@ -282,10 +396,7 @@ static int bearing_plots(const char *dir, unsigned formats, int rotating, const 
   S.suffix = suffix;
   S.who = who;
   char nm[128];
-  long cols = 0;
-  int st = tpjb_io_transient_h5_load(dir, "time", &S.t, &S.n, &cols, ctx);
-  if (!st && S.n < 2)
-    st = TPJB_ERROR(ctx, TPJB_ERR_IO, "%s/transient.h5: fewer than 2 samples to plot", dir);
+  int st = load_time(dir, &S, ctx);
   if (!st) st = load(dir, "speed_rpm", S.n, 1, &S.rpm, ctx);
   if (!st) st = load(dir, ds(nm, sizeof nm, name, "thermal/T_journal"), S.n, 1, &S.Tj, ctx);
   if (!st) st = load(dir, ds(nm, sizeof nm, name, "h_min"), S.n, 1, &S.h, ctx);
@@ -306,20 +417,7 @@ static int bearing_plots(const char *dir, unsigned formats, int rotating, const 
     if (!st) st = load(dir, ds(nm, sizeof nm, name, "thermal/orbit_1x"), S.n, 2, &S.V, ctx);
     if (!st) st = load(dir, ds(nm, sizeof nm, name, "thermal/hot_spot"), S.n, 2, &S.hot, ctx);
   }
-  if (!st) {
-    const size_t m = (size_t)(S.n > 80 ? S.n : 80);
-    S.px = malloc(sizeof *S.px * m);
-    S.py = malloc(sizeof *S.py * m);
-    if (!S.px || !S.py) st = TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "plots: out of memory");
-  }
-  if (!st) { /* the time axis: s, min or h */
-    const double T = S.t[S.n - 1];
-    S.tscale = T > 7200.0 ? 3600.0 : T > 600.0 ? 60.0 : 1.0;
-    S.tlab = T > 7200.0 ? "time (h)" : T > 600.0 ? "time (min)" : "time (s)";
-    char sub[1200];
-    snprintf(sub, sizeof sub, "%s/plots", dir);
-    st = tpjb__ensure_dir(sub, ctx);
-  }
+  if (!st) st = page_setup(dir, &S, ctx);
   for (int fmt = 0; fmt < 2 && !st; fmt++) {
     if (!(formats & (1u << fmt))) continue;
     const char *ext = fmt == 0 ? "png" : "svg";
@@ -346,6 +444,7 @@ int tpjb__write_thermal_transient_plots(const char *dir, unsigned formats, int r
     snprintf(who, sizeof who, "%s: ", lay->bearing[i]);
     st = bearing_plots(dir, formats, rotating, lay->bearing[i], suffix, who, ctx);
   }
+  if (!st && rotating) st = rotor_plots(dir, formats, lay, ctx); /* the loop's (§12) */
   return st;
 }
 
