@@ -22,7 +22,13 @@ the supply plant), its first 3 s:
   * the rotating journals (thermal_transient.md §12):
     transient.journal_temperature_difference per bearing, transient.morton,
     the last rows of journal_dT and bow_unbalance equal to the summary,
-    /rotor/response_1x at the response nodes.
+    /rotor/response_1x at the response nodes;
+  * --plots (thermal_transient.md §12): per bearing thermal_temperatures,
+    thermal_film, thermal_morton and thermal_polar (<figure>_<bearing>),
+    and thermal_rotor_morton (PNG, SVG); the SVGs' lines read back: the
+    bow's unbalance per bearing and the 1x amplitude at the response
+    nodes, each bearing's dT and phase, are the series of transient.h5
+    mapped onto the panels' boxes with the plot's ranges (0.06 px).
 
 Usage: test_transient_thermal_rotor_cli.py TPJB TRANSIENT_H5_DUMP"""
 import json
@@ -39,11 +45,12 @@ TPJB, DUMP = sys.argv[1], sys.argv[2]
 CASE = "rotor-paper000-w1-tehd"
 SETS = ["--set", "transient.duration=3 s"]
 NAMES = ["NDE", "DE"]
+lib.lsan_suppress_plotting()  # --plots under an ASan build
 
 with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "o")
-    r = subprocess.run([TPJB, "transient", CASE, *SETS, "-o", out], capture_output=True,
-                       text=True)
+    r = subprocess.run([TPJB, "transient", CASE, *SETS, "-o", out, "--plots"],
+                       capture_output=True, text=True)
     check(r.returncode == 0, "exit %d: %s" % (r.returncode, r.stderr[-2000:]))
     s = json.load(open(os.path.join(out, "summary.json")))
     tr = s["transient"]
@@ -106,6 +113,22 @@ with tempfile.TemporaryDirectory() as tmp:
     check(lib.close(rs[2][-4], mo["response"][0]["amplitude_1x_m"], 1e-12), "response row")
     print("journal dT %s; morton %s (%s)" % ([round(e["dT_C"], 5) for e in jd], mo["verdict"],
                                             mo["reason"]))
+    # the plots of the loop (§12)
+    lib.plots(out, ["thermal_%s_%s" % (f, n) for f in ("temperatures", "film", "morton", "polar")
+                    for n in NAMES] + ["thermal_rotor_morton"],
+              ["transient_time", "thermal_morton", "thermal_polar"])
+    n, nr = len(t), len(mo["response"])
+    bows = [d["/bearings/%s/thermal/bow_unbalance" % b][2][0::2] for b in NAMES]
+    resp = [rs[2][j::nr] for j in range(nr)]
+    w = lib.check_drawn(os.path.join(out, "plots", "thermal_rotor_morton.svg"), t, [bows, resp],
+                        "thermal_rotor_morton")
+    print("thermal_rotor_morton: %d + %d lines read back within %.3f px" % (len(bows), nr, w))
+    for name in NAMES:
+        g = "/bearings/%s/thermal/" % name
+        w = lib.check_drawn(os.path.join(out, "plots", "thermal_morton_%s.svg" % name), t,
+                            [[d[g + "journal_dT"][2]], [d[g + "journal_phase"][2]]],
+                            "thermal_morton_" + name)
+        print("thermal_morton_%s: dT and phase read back within %.3f px" % (name, w))
 
     # refusals, located
     os.makedirs(os.path.join(tmp, "r"))  # a folder without a checkpoint
