@@ -62,6 +62,9 @@ typedef struct {
   int cells;               /* radial cells (40) */
   int morton_feedback;     /* a rotor case: 1 (default) the thermal bow
                               fed back into the rotor; 0 reported only */
+  int film_capacity;       /* the film's heat capacity in the windows
+                              (TT12): 1 true, -1 false, 0 not given (on) */
+  int film_substeps;       /* film steps per phase interval (2) */
 } tpjb_io_transient_rotating;
 
 /* transient.thermal.sump (src/input/schema_transient_sump.c;

@@ -18,6 +18,7 @@
 #include "tpjb/journal_thermal.h"
 #include "tpjb/thermal_bow.h"
 #include "morton_orbit.h"
+#include "rotating_film.h"
 
 typedef double complex cplx;
 #define MAXB TPJB_MORTON_LOOP_MAXB
@@ -91,6 +92,7 @@ int tpjb__morton_loop_create(tpjb_rotor *r, int nb, const int *sup, const tpjb_i
   if (ro->revolutions > 0) l->mp.revolutions = ro->revolutions;
   if (ro->phases > 0) l->mp.phases = ro->phases;
   if (ro->cells > 0) l->mp.cells = ro->cells;
+  tpjb__rotating_film_params(ro, &l->mp);
   l->nr = l->mp.cells;
   for (int b = 0; b < nb; b++) {
     tpjb_bearing *bb = tpjb_rotor_support_bearing(r, sup[b]);

@@ -144,6 +144,11 @@ unsigned long long tpjb__thermal_hash_section(unsigned long long h, const tpjb_i
     n = snprintf(buf, sizeof buf, "%a %a", t->speed_t[k], t->speed[k]);
     h = tpjb_io_hash(h, buf, (size_t)n);
   }
+  if (th->rotating.film_capacity || th->rotating.film_substeps) { /* given (§9) */
+    n = snprintf(buf, sizeof buf, "film %d %d", th->rotating.film_capacity,
+                 th->rotating.film_substeps);
+    h = tpjb_io_hash(h, buf, (size_t)n);
+  }
   if (th->sump.on) { /* the oil tank (§13; a run without one hashes as before) */
     const tpjb_io_transient_sump *sm = &th->sump;
     n = snprintf(buf, sizeof buf, "sump %a %a %a %a %a %a %a", sm->volume, sm->cooler_UA,

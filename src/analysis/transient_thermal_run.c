@@ -18,6 +18,7 @@
 #include "tpjb/analysis.h"
 #include "tpjb/journal_thermal.h"
 #include "tpjb/transient.h"
+#include "rotating_film.h"
 #include "transient_sump.h"
 #include "transient_thermal_common.h"
 
@@ -147,6 +148,7 @@ static int build(tpjb_analysis_transient_thermal *a, double t0,
     if (th->rotating.revolutions > 0) mp.revolutions = th->rotating.revolutions;
     if (th->rotating.phases > 0) mp.phases = th->rotating.phases;
     if (th->rotating.cells > 0) mp.cells = th->rotating.cells;
+    tpjb__rotating_film_params(&th->rotating, &mp);
     if ((st = tpjb_journal_morton_create(a->b, &mp, ctx, &a->jm)) < 0) return st;
     p->n_extra = tpjb_journal_morton_n_state(a->jm);
     p->extra_step = tpjb_journal_morton_step;

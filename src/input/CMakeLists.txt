@@ -6,7 +6,7 @@
 tpjb_module(input SOURCES case_read.c schema_case.c schema_supply.c yaml.c set.c source.c units.c builtin.c
             schema_bearing.c schema_lubricant.c lubricant_preset.c schema_operating.c
             schema_model.c schema_solver.c schema_tehd.c schema_rotor.c schema_level1.c schema_morton.c rotor_case.c
-            schema_transient.c schema_transient_thermal.c schema_transient_thermal_rotor.c schema_transient_morton.c schema_transient_sump.c schema_transient_film.c schema_transient_pads.c transient_params.c schema_envelope.c
+            schema_transient.c schema_transient_thermal.c schema_transient_thermal_rotor.c schema_transient_morton.c schema_transient_morton_film.c schema_transient_sump.c schema_transient_film.c schema_transient_pads.c transient_params.c schema_envelope.c
             schema_turbulence.c schema_feed.c
             visc_constant.c visc_walther.c visc_exponential.c visc_polynomial.c
             schema_pivot.c pivot_rigid.c pivot_linear.c pivot_hertz_sphere.c

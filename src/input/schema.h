@@ -262,6 +262,11 @@ extern const section tpjb__lubricant_section; /* schema_lubricant.c */
 int tpjb__read_transient_thermal(rd *r, const item *it, const key *k, void *dst);
 /* transient.thermal.rotating_journal (schema_transient_morton.c) */
 int tpjb__read_transient_rotating(rd *r, const item *it, const key *k, void *dst);
+/* schema_transient_morton_film.c: film_capacity (1 true, -1 false) and the
+ * section's check of film_substeps and window_revolutions with it */
+int tpjb__read_rotating_film_capacity(rd *r, const item *it, const key *k, void *dst);
+int tpjb__rotating_film_check(rd *r, const section *s, const item *map,
+                              const tpjb_io_transient_rotating *ro, const item *vals);
 /* transient.thermal.sump (schema_transient_sump.c) */
 int tpjb__read_transient_sump(rd *r, const item *it, const key *k, void *dst);
 /* lubricant_preset.c: the lubricant key (a preset's keys added where not

@@ -17,8 +17,16 @@ static const key rotating_keys[] = {
     INT("cells", tpjb_io_transient_rotating, cells, 2, 10000, 0),
     /* a rotor case's loop (thermal_transient.md §12) */
     {"morton_feedback", tpjb__read_bool, offsetof(tpjb_io_transient_rotating, morton_feedback),
-     0, TPJB_QTY_NONE, 0, 0, NULL}};
-static const section rotating_section = SECTION(rotating_keys, 0, NULL);
+     0, TPJB_QTY_NONE, 0, 0, NULL},
+    /* the film's heat capacity in the windows (schema_transient_morton_film.c) */
+    {"film_capacity", tpjb__read_rotating_film_capacity,
+     offsetof(tpjb_io_transient_rotating, film_capacity), 0, TPJB_QTY_NONE, 0, 0, NULL},
+    INT("film_substeps", tpjb_io_transient_rotating, film_substeps, 1, 64, 0)};
+static int rotating_finish(rd *r, const item *map, void *dst, const item *vals);
+static const section rotating_section = SECTION(rotating_keys, 0, rotating_finish);
+static int rotating_finish(rd *r, const item *map, void *dst, const item *vals) {
+  return tpjb__rotating_film_check(r, &rotating_section, map, dst, vals);
+}
 
 int tpjb__read_transient_rotating(rd *r, const item *it, const key *k, void *dst) {
   tpjb_io_transient_rotating *ro =

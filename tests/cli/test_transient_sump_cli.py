@@ -40,7 +40,6 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
 
 import transient_lib as lib
 from transient_lib import check
@@ -68,20 +67,6 @@ def result(folder):
     with open(os.path.join(folder, "summary.json")) as f:
         s = json.load(f)
     return lib.dump(DUMP, os.path.join(folder, "transient.h5"))[0], s["transient"]
-
-
-def state_time(folder):
-    """The time of DIR/checkpoint's stepping state (None: none yet, or the
-    cold start's)."""
-    try:
-        with open(os.path.join(folder, "checkpoint")) as f:
-            for line in f:
-                if line.startswith("step "):
-                    v = line.split()
-                    return float.fromhex(v[1]) if int(v[5]) >= 0 else None
-    except (OSError, ValueError, IndexError):
-        return None
-    return None
 
 
 def trap(t, v, k0=1):
@@ -223,15 +208,8 @@ with tempfile.TemporaryDirectory() as tmp:
     dseg = abs(h5s["/sump/T_tank"][2][-1] - Tt[-1])
     check(dseg < 0.01, "10 segments: tank %.2e K from one segment's" % dseg)
     argv = [TPJB, "transient", CASE, *BASE, *SEG, "-o", d6]
-    p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    t0 = time.time()
-    while state_time(d6) is None and p.poll() is None and time.time() - t0 < 300:
-        time.sleep(0.002)
-    early = p.poll() is not None
-    p.send_signal(signal.SIGKILL)
-    p.communicate()
-    check(not early and p.returncode == -signal.SIGKILL, "SIGKILL mid-way: %s" % p.returncode)
-    tk = state_time(d6)
+    p, _, tk = lib.stop_after_segment(argv, d6, signal.SIGKILL)
+    check(p.returncode == -signal.SIGKILL, "SIGKILL mid-way: %s" % p.returncode)
     r = run(SEG + ["-o", d6, "--resume", "--json"])
     check(json.loads(r.stdout)["transient"].get("resumed") is True, "resumed")
     hk, trk = result(d6)

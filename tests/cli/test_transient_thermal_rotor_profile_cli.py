@@ -28,8 +28,6 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
-import xml.etree.ElementTree as ET
 
 import transient_lib as lib
 from transient_lib import check
@@ -58,17 +56,6 @@ def h5(folder):
     return lib.dump(DUMP, os.path.join(folder, "transient.h5"))[0]
 
 
-def same_h5(h, hb, what):
-    """The same datasets, every value the same bits (NaN included)."""
-    def bits(v):
-        return [x.hex() for x in v]
-    check(sorted(hb) == sorted(h), "%s: datasets" % what)
-    bad = [k for k in h if k in hb and bits(hb[k][2]) != bits(h[k][2])]
-    for k in bad:
-        print("  %s differs" % k)
-    check(not bad, "%s: transient.h5 bit-identical (%d datasets)" % (what, len(h)))
-
-
 def profile(x):
     for (a, wa), (b, wb) in zip(PTS, PTS[1:]):
         if x <= b:
@@ -86,52 +73,6 @@ def static(speed_rpm, load_N):
     check(r.returncode == 0, "tpjb run at %g rpm: exit %d %s" % (speed_rpm, r.returncode,
                                                                 r.stderr[-300:]))
     return json.loads(r.stdout)
-
-
-def state_time(folder):
-    """The time of DIR/checkpoint's stepping state (None: none yet, or the
-    cold start's)."""
-    try:
-        with open(os.path.join(folder, "checkpoint")) as f:
-            for line in f:
-                if line.startswith("step "):
-                    v = line.split()
-                    return float.fromhex(v[1]) if int(v[5]) >= 0 else None
-    except (OSError, ValueError, IndexError):
-        return None
-    return None
-
-
-def stop_after_segment(argv, folder, sig, timeout=300):
-    p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    t0 = time.time()
-    while state_time(folder) is None and p.poll() is None and time.time() - t0 < timeout:
-        time.sleep(0.001)
-    tc = state_time(folder)
-    early = p.poll() is not None
-    p.send_signal(sig)
-    err = p.communicate()[1]
-    check(not early, "%s mid-way (the run had ended)" % sig)
-    return p, err, tc
-
-
-def plots(folder, want, absent):
-    for name in want:
-        for ext in ("png", "svg"):
-            f = os.path.join(folder, "plots", name + "." + ext)
-            ok = os.path.exists(f) and os.path.getsize(f) > 1000
-            if ok and ext == "png":
-                with open(f, "rb") as fh:
-                    ok = fh.read(8) == b"\x89PNG\r\n\x1a\n"
-            if ok and ext == "svg":
-                try:
-                    ok = ET.parse(f).getroot().tag.endswith("svg")
-                except ET.ParseError:
-                    ok = False
-            check(ok, "plot %s.%s" % (name, ext))
-    for name in absent:
-        check(not os.path.exists(os.path.join(folder, "plots", name + ".png")),
-              "no %s" % name)
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -174,7 +115,7 @@ with tempfile.TemporaryDirectory() as tmp:
             print("%s: %g rpm plateau at %g s: T_max %+.1e K, T_journal %+.1e K, h_min "
                   "%+.1e from tpjb run" % (name, w, tt, dT, dj, dh))
     print("profile: %d steps, rows on the corners" % (len(t) - 1))
-    plots(prof, ["thermal_%s_%s" % (f, n) for f in ("temperatures", "film") for n in NAMES],
+    lib.plots(prof, ["thermal_%s_%s" % (f, n) for f in ("temperatures", "film") for n in NAMES],
           ("thermal_temperatures", "thermal_morton_NDE", "transient_orbit",
            "transient_traces"))
     # ---- a constant profile equals the single-speed run bit for bit --------
@@ -182,7 +123,7 @@ with tempfile.TemporaryDirectory() as tmp:
     run(["--set", "transient.duration=100 s", "--set", "transient.speed=8000 rpm", "-o", one])
     run(["--set", "transient.duration=100 s", "--set",
          "transient.speed=[[0 s, 8000 rpm], [50 s, 8000 rpm]]", "-o", const])
-    same_h5(h5(one), h5(const), "constant profile")
+    lib.same_h5_bits(h5(one), h5(const), "constant profile")
     # ---- segments, checkpoint and --resume ---------------------------------
     SEG = PROF + ["--set", "transient.checkpoint_interval=100 s"]
     A, Bk, Ci = (os.path.join(tmp, n) for n in ("A", "B", "C"))
@@ -198,19 +139,19 @@ with tempfile.TemporaryDirectory() as tmp:
                    d["/bearings/%s/thermal/T_max" % n][2][-1:]))
     check(dseg < 0.01, "segments: T_max at the end %.1e K from one segment's" % dseg)
     argv = [TPJB, "transient", CASE, *BASE, *SEG]
-    p, err, tc = stop_after_segment(argv + ["-o", Bk], Bk, signal.SIGKILL)
+    p, err, tc = lib.stop_after_segment(argv + ["-o", Bk], Bk, signal.SIGKILL)
     check(p.returncode == -signal.SIGKILL, "SIGKILL: %s" % p.returncode)
     r = run(SEG + ["-o", Bk, "--resume", "--json"])
     check(json.loads(r.stdout)["transient"].get("resumed") is True, "resumed")
-    same_h5(ha, h5(Bk), "resumed after SIGKILL at %s s" % tc)
-    p, err, tc2 = stop_after_segment(argv + ["-o", Ci], Ci, signal.SIGINT)
+    lib.same_h5_bits(ha, h5(Bk), "resumed after SIGKILL at %s s" % tc)
+    p, err, tc2 = lib.stop_after_segment(argv + ["-o", Ci], Ci, signal.SIGINT)
     check(p.returncode == 130 and "interrupted" in err and "--resume" in err,
           "SIGINT: exit %s (%s)" % (p.returncode, err.strip()))
     tlast = h5(Ci)["/time"][2][-1]
-    check(tlast == state_time(Ci), "SIGINT: transient.h5 at the checkpoint (%g s, %s s)"
-          % (tlast, state_time(Ci)))
+    check(tlast == lib.thermal_state_time(Ci), "SIGINT: transient.h5 at the checkpoint (%g s, %s s)"
+          % (tlast, lib.thermal_state_time(Ci)))
     run(SEG + ["-o", Ci, "--resume"])
-    same_h5(ha, h5(Ci), "resumed after SIGINT at %s s" % tc2)
+    lib.same_h5_bits(ha, h5(Ci), "resumed after SIGINT at %s s" % tc2)
     r = run(["--set", "transient.duration=200 s", "--set", "transient.speed=8000 rpm",
              "-o", A, "--resume"], code=2)
     check("another case or transient section" in r.stderr,

@@ -40,8 +40,6 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
-import xml.etree.ElementTree as ET
 
 import transient_lib as lib
 from transient_lib import check
@@ -70,67 +68,6 @@ def static(speed_rpm):
                        capture_output=True, text=True)
     check(r.returncode == 0, "tpjb run at %g rpm: exit %d" % (speed_rpm, r.returncode))
     return json.loads(r.stdout)
-
-
-def same_h5(h, hb, what):
-    """Both files hold the same datasets, every value the same bits (NaN
-    included: the cold start's row has no film)."""
-    def bits(v):
-        return [x.hex() for x in v]
-    check(sorted(hb) == sorted(h), "%s: datasets" % what)
-    bad = [k for k in h if k in hb and bits(hb[k][2]) != bits(h[k][2])]
-    for k in bad:
-        print("  %s differs" % k)
-    check(not bad, "%s: transient.h5 bit-identical (%d datasets)" % (what, len(h)))
-
-
-def plots(folder, want, absent):
-    """The plots drawn (PNG and SVG, non-empty, well-formed) and not others."""
-    for name in want:
-        for ext in ("png", "svg"):
-            f = os.path.join(folder, "plots", name + "." + ext)
-            ok = os.path.exists(f) and os.path.getsize(f) > 1000
-            if ok and ext == "png":
-                with open(f, "rb") as fh:
-                    ok = fh.read(8) == b"\x89PNG\r\n\x1a\n"
-            if ok and ext == "svg":
-                try:
-                    ok = ET.parse(f).getroot().tag.endswith("svg")
-                except ET.ParseError:
-                    ok = False
-            check(ok, "plot %s.%s" % (name, ext))
-    for name in absent:
-        check(not os.path.exists(os.path.join(folder, "plots", name + ".png")),
-              "no %s in %s" % (name, os.path.basename(folder)))
-
-
-def state_time(folder):
-    """The time of DIR/checkpoint's stepping state (None: none yet, or the
-    cold start's)."""
-    try:
-        with open(os.path.join(folder, "checkpoint")) as f:
-            for line in f:
-                if line.startswith("step "):
-                    v = line.split()
-                    return float.fromhex(v[1]) if int(v[5]) >= 0 else None
-    except (OSError, ValueError, IndexError):
-        return None
-    return None
-
-
-def stop_after_segment(argv, folder, sig, timeout=300):
-    """Start argv, send sig once DIR/checkpoint holds a segment's state;
-    returns (process, its stderr, the checkpoint's time)."""
-    p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    t0 = time.time()
-    while state_time(folder) is None and p.poll() is None and time.time() - t0 < timeout:
-        time.sleep(0.002)
-    tc = state_time(folder)
-    early = p.poll() is not None
-    p.send_signal(sig)
-    err = p.communicate()[1]
-    check(not early, "%s mid-way (the run had ended)" % sig)
-    return p, err, tc
 
 
 def tehd_profile(tmp):
@@ -188,13 +125,13 @@ with tempfile.TemporaryDirectory() as tmp:
                                        1e6 * st["h_min_m"], dh))
         print("profile: %g rpm plateau at %g s: T_max %+.1e K, h_min %+.1e from tpjb run"
               % (w, tt, dT, dh))
-    plots(prof, ("thermal_temperatures", "thermal_film"),
+    lib.plots(prof, ("thermal_temperatures", "thermal_film"),
           ("thermal_morton", "thermal_polar", "transient_orbit", "transient_traces"))
     rot = os.path.join(tmp, "rot")
     run(["--set", "transient.duration=20 s", "--set",
          "transient.thermal.rotating_journal.unbalance=2e-4", "-o", rot, "--plots"],
         base=["--set", "model.level=thd"])
-    plots(rot, ("thermal_temperatures", "thermal_film", "thermal_morton", "thermal_polar"),
+    lib.plots(rot, ("thermal_temperatures", "thermal_film", "thermal_morton", "thermal_polar"),
           ("transient_orbit",))
     dr = h5(rot)
     V, hot = dr["/bearings/journal/thermal/orbit_1x"], dr["/bearings/journal/thermal/hot_spot"]
@@ -210,7 +147,7 @@ with tempfile.TemporaryDirectory() as tmp:
          "-o", one])
     run(["--set", "transient.duration=300 s", "--set",
          "transient.speed=[[0 s, 8000 rpm], [100 s, 8000 rpm]]", "-o", const])
-    same_h5(h5(one), h5(const), "constant profile")
+    lib.same_h5_bits(h5(one), h5(const), "constant profile")
     # ---- refusals ----------------------------------------------------------
     r = run(["--set", "transient.duration=100 s", "--set",
              "transient.speed=[[0 s, 8000 rpm], [10 s, 0 rpm]]"], code=2)
@@ -234,21 +171,21 @@ with tempfile.TemporaryDirectory() as tmp:
     check(abs(ta[-1] - t1[-1]) < 0.01, "10 segments end within 0.01 K of one (%.2e K)"
           % (ta[-1] - t1[-1]))
     argv = [TPJB, "transient", CASE, *THD, *SEG]
-    p, err, tc = stop_after_segment(argv + ["-o", Bk], Bk, signal.SIGKILL)
+    p, err, tc = lib.stop_after_segment(argv + ["-o", Bk], Bk, signal.SIGKILL)
     check(p.returncode == -signal.SIGKILL, "SIGKILL: %s" % p.returncode)
     print("SIGKILL after the checkpoint at t = %s s" % tc)
     r = run(SEG + ["-o", Bk, "--resume", "--json"])
     check(json.loads(r.stdout)["transient"].get("resumed") is True, "resumed")
-    same_h5(ha, h5(Bk), "THD resumed after SIGKILL")
-    p, err, tc = stop_after_segment(argv + ["-o", Ci], Ci, signal.SIGINT)
+    lib.same_h5_bits(ha, h5(Bk), "THD resumed after SIGKILL")
+    p, err, tc = lib.stop_after_segment(argv + ["-o", Ci], Ci, signal.SIGINT)
     check(p.returncode == 130 and "interrupted" in err and "--resume" in err,
           "SIGINT: exit %s (%s)" % (p.returncode, err.strip()))
     hc = h5(Ci)
     tlast = hc["/time"][2][-1]
-    check(tlast == state_time(Ci), "SIGINT: transient.h5 at the checkpoint (%g s, %s s)"
-          % (tlast, state_time(Ci)))
+    check(tlast == lib.thermal_state_time(Ci), "SIGINT: transient.h5 at the checkpoint (%g s, %s s)"
+          % (tlast, lib.thermal_state_time(Ci)))
     run(SEG + ["-o", Ci, "--resume"])
-    same_h5(ha, h5(Ci), "THD resumed after SIGINT")
+    lib.same_h5_bits(ha, h5(Ci), "THD resumed after SIGINT")
     r = run(["--set", "transient.duration=200 s", "-o", A, "--resume"], code=2)
     check("written for another case or transient section" in r.stderr,
           "another section's checkpoint: %s" % r.stderr.strip())
@@ -257,13 +194,13 @@ with tempfile.TemporaryDirectory() as tmp:
           "transient.checkpoint_interval=1 s"]
     TA, TB = os.path.join(tmp, "TA"), os.path.join(tmp, "TB")
     run(["-o", TA], case="florence-five-pad-tehd", base=TE)
-    p, err, tc = stop_after_segment([TPJB, "transient", "florence-five-pad-tehd", *TE, "-o",
+    p, err, tc = lib.stop_after_segment([TPJB, "transient", "florence-five-pad-tehd", *TE, "-o",
                                      TB], TB, signal.SIGKILL)
     with open(os.path.join(TB, "checkpoint")) as f:
         ny = int([l for l in f if l.startswith("y ")][0].split()[1])
     check(ny > 5 * 1000, "TEHD checkpoint: %d states (the pads' nodes)" % ny)
     run(["-o", TB, "--resume"], case="florence-five-pad-tehd", base=TE)
-    same_h5(h5(TA), h5(TB), "TEHD resumed after SIGKILL")
+    lib.same_h5_bits(h5(TA), h5(TB), "TEHD resumed after SIGKILL")
     print("TEHD: SIGKILL at the checkpoint of %s s, %d states" % (tc, ny))
 
 lib.finish("test_transient_thermal_run_cli", "failed")

@@ -242,3 +242,15 @@ def check_drawn(svg, t, panels, what, tol=0.06):
                 worst = max(worst, abs(y - yl))
     check(worst < tol, "%s: the lines drawn are the series (within %.3f px)" % (what, worst))
     return worst
+
+
+def same_h5_bits(h, hb, what):
+    """Both files hold the same datasets, every value the same bits (NaN
+    included: a thermal run's cold-start row has no film)."""
+    def bits(v):
+        return [x.hex() for x in v]
+    check(sorted(hb) == sorted(h), "%s: datasets" % what)
+    bad = [k for k in h if k in hb and bits(hb[k][2]) != bits(h[k][2])]
+    for k in bad:
+        print("  %s differs" % k)
+    check(not bad, "%s: transient.h5 bit-identical (%d datasets)" % (what, len(h)))

@@ -40,6 +40,7 @@
 #include "tpjb/transient.h"
 #include "transient/pad_elastic.h"
 #include "transient/transient_impl.h"
+#include "verify_pad_elastic_common.h"
 
 #define MAXS 400
 
@@ -58,50 +59,6 @@ static int record(double t, int n, const double *x, const double *v,
   r->x[r->ns][1] = x[1];
   r->ns++;
   return 0;
-}
-
-/* the dense J = dG/dy + cj dG/dy' at (y, yp) */
-static void dense_jacobian(tpjb_transient *T, double cj, N_Vector y,
-                           N_Vector yp, double *dense) {
-  const int N = T->N;
-  SUNMatrix J = SUNSparseMatrix(N, N, T->nnzJ, CSC_MAT, T->sun);
-  N_Vector r = N_VNew_Serial(N, T->sun);
-  SUNMatZero(J);
-  CHECK(tpjb__tr_jacobian(0.0, cj, y, yp, r, J, T, NULL, NULL, NULL) == 0);
-  const sunindextype *Jcp = SUNSparseMatrix_IndexPointers(J);
-  const sunindextype *Jri = SUNSparseMatrix_IndexValues(J);
-  const double *Ax = SUNSparseMatrix_Data(J);
-  memset(dense, 0, sizeof(double) * (size_t)N * N);
-  for (int col = 0; col < N; col++)
-    for (sunindextype k = Jcp[col]; k < Jcp[col + 1]; k++)
-      dense[Jri[k] + (size_t)N * col] += Ax[k];
-  SUNMatDestroy(J);
-  N_VDestroy(r);
-}
-
-/* the finite eigenvalue of A + s B with Im s > 0 nearest to s_guess */
-static double _Complex pencil_mode(int N, const double *A, const double *B,
-                                   double _Complex s_guess) {
-  double *a = malloc(sizeof(double) * (size_t)N * N);
-  double *b = malloc(sizeof(double) * (size_t)N * N);
-  double *ar = malloc(sizeof(double) * N), *ai = malloc(sizeof(double) * N);
-  double *be = malloc(sizeof(double) * N);
-  for (int k = 0; k < N * N; k++) a[k] = A[k], b[k] = -B[k];
-  double _Complex best = NAN;
-  double dbest = INFINITY;
-  if (LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'N', N, a, N, b, N, ar, ai, be,
-                    NULL, 1, NULL, 1) == 0)
-    for (int k = 0; k < N; k++) {
-      if (fabs(be[k]) < 1e-14 * hypot(ar[k], ai[k])) continue; /* infinite */
-      const double _Complex s = (ar[k] + ai[k] * I) / be[k];
-      if (getenv("PE_DEBUG") && cabs(s) < 3e4)
-        printf("  eig %.3f%+.3fi\n", creal(s), cimag(s));
-      if (cimag(s) <= 0.0) continue;
-      const double d = cabs(s - s_guess);
-      if (d < dbest) dbest = d, best = s;
-    }
-  free(a); free(b); free(ar); free(ai); free(be);
-  return best;
 }
 
 /* two-channel Prony fit of order K (<= 8) of x - x_e over [t0, t1]:
@@ -150,28 +107,10 @@ static int run_release(tpjb_system *S, tpjb_bearing *b, int mode, rec_t *R,
   tpjb_transient *T = NULL;
   int st = tpjb_transient_create(S, NULL, &p, ctx, &T);
   if (st) return st;
-  const int m = T->m, N = T->N;
   double x0[32];
   tpjb_transient_base_state(T, x0);
   memcpy(xe, x0, sizeof(double) * 2);
-  { /* the pencil at the equilibrium */
-    N_Vector y = N_VNew_Serial(N, T->sun), yp = N_VNew_Serial(N, T->sun);
-    double *yv = N_VGetArrayPointer(y);
-    N_VConst(0.0, y);
-    N_VConst(0.0, yp);
-    memcpy(yv, x0, sizeof(double) * (size_t)m);
-    tpjb__tr_pe_start(T, yv + 2 * m, NULL);
-    double *A = malloc(sizeof(double) * (size_t)N * N);
-    double *B = malloc(sizeof(double) * (size_t)N * N);
-    dense_jacobian(T, 0.0, y, yp, A);
-    dense_jacobian(T, 1.0, y, yp, B);
-    for (int k = 0; k < N * N; k++) B[k] -= A[k];
-    *s_lin = pencil_mode(N, A, B, -500.0 + 700.0 * I);
-    free(A);
-    free(B);
-    N_VDestroy(y);
-    N_VDestroy(yp);
-  }
+  *s_lin = vpe_pencil(T, -500.0 + 700.0 * I); /* at the equilibrium */
   x0[0] += 0.5e-6;
   x0[1] += 0.5e-6;
   R->ns = 0;
@@ -187,7 +126,6 @@ static int run_release(tpjb_system *S, tpjb_bearing *b, int mode, rec_t *R,
 static void jacobian_fd(tpjb_transient *T, const char *label) {
   const int m = T->m, N = T->N;
   N_Vector y = N_VNew_Serial(N, T->sun), yp = N_VNew_Serial(N, T->sun);
-  N_Vector r1 = N_VNew_Serial(N, T->sun), r2 = N_VNew_Serial(N, T->sun);
   double *yv = N_VGetArrayPointer(y), *ypv = N_VGetArrayPointer(yp);
   N_VConst(0.0, y);
   tpjb_transient_base_state(T, yv);
@@ -202,61 +140,20 @@ static void jacobian_fd(tpjb_transient *T, const char *label) {
   for (int k = 2 * m; k < N; k++) yv[k] *= 1.0 + 0.05 * ((k % 5) - 2);
   for (int i = 0; i < N; i++) ypv[i] = 1e-3 * (i % 3);
   for (int k = 2 * m; k < N; k++) ypv[k] = 20.0 * ((k % 3) - 1); /* q' */
-  const double cj = 2.0e4;
-  double *dense = calloc((size_t)N * N, sizeof(double));
-  dense_jacobian(T, cj, y, yp, dense);
-  double err_rows = 0.0, max_rows = 0.0, err_cols = 0.0, max_cols = 0.0;
-  for (int col = 0; col < N; col++) {
-    double s;
-    if (col < m) s = T->x_scale[col];
-    else if (col < 2 * m) s = T->x_scale[col - m] * 1000.0;
-    else s = at[col] / T->p.atol;
-    const double h = 1e-5 * s;
-    const double y0 = yv[col], yp0 = ypv[col];
-    yv[col] = y0 + h, ypv[col] = yp0 + cj * h;
-    tpjb__tr_residual(0.0, y, yp, r1, T);
-    yv[col] = y0 - h, ypv[col] = yp0 - cj * h;
-    tpjb__tr_residual(0.0, y, yp, r2, T);
-    yv[col] = y0, ypv[col] = yp0;
-    const double *a = N_VGetArrayPointer(r1), *bb = N_VGetArrayPointer(r2);
-    for (int row = 0; row < N; row++) {
-      const double fd = (a[row] - bb[row]) / (2.0 * h);
-      const double an = dense[row + (size_t)N * col];
-      const double rs = row >= 2 * m ? at[row] / T->p.atol : 1.0;
-      if (row >= 2 * m) {
-        err_rows = fmax(err_rows, fabs(fd - an) * s / rs);
-        max_rows = fmax(max_rows, fabs(fd) * s / rs);
-      } else if (col >= 2 * m) {
-        err_cols = fmax(err_cols, fabs(fd - an) * s);
-        max_cols = fmax(max_cols, fabs(fd) * s);
-      }
-    }
-  }
-  printf("jacobian%s: modal rows %.3e of %.3e, forces on q %.3e of %.3e "
-         "(scaled)\n", label, err_rows, max_rows, err_cols, max_cols);
-  CHECK(max_rows > 0.0 && max_cols > 0.0);
-  CHECK(err_rows <= 1e-5 * max_rows);
-  CHECK(err_cols <= 1e-5 * max_cols);
-  free(dense);
+  vpe_jacobian_check(T, y, yp, 2.0e4, 0, label);
   N_VDestroy(y);
   N_VDestroy(yp);
-  N_VDestroy(r1);
-  N_VDestroy(r2);
 }
 
 int main(void) {
   tpjb_ctx *ctx = NULL;
   const tpjb_allocator counting = {test_count_malloc, test_count_calloc,
                                    test_count_free, NULL};
-  tpjb_ctx_create(&counting, &ctx);
-  tpjb_case *c = malloc(sizeof *c);
-  tpjb_bearing_result *res = malloc(sizeof *res);
+  tpjb_case *c;
+  tpjb_bearing_result *res;
+  tpjb_bearing *b;
+  vpe_open(&counting, &ctx, &c, &res, &b);
   rec_t *R = calloc(1, sizeof *R), *R2 = calloc(1, sizeof *R2);
-  const char *sets[] = {"mesh.circumferential=30", "mesh.axial=10"};
-  tpjb_bearing *b = NULL;
-  CHECK_STATUS(tpjb_io_case_read("florence-five-pad-tehd", sets, 2, c, ctx), 0);
-  CHECK_STATUS(tpjb_bearing_create(c, ctx, &b), 0);
-  CHECK_STATUS(tpjb_bearing_solve_static(b, ctx, res), 0);
   tpjb_system *S = tpjb_bearing_system(b);
   const double hmin_static = res->h_min;
   printf("static TEHD: h_min %.9g m\n", hmin_static);
