@@ -45,15 +45,11 @@ PROF = ["--set", "transient.duration=550 s", "--set",
 
 
 def run(extra, code=0):
-    r = subprocess.run([TPJB, "transient", CASE, *BASE, *extra], capture_output=True,
-                       text=True)
-    check(r.returncode == code, "%s: exit %d (%s)" % (" ".join(extra), r.returncode,
-                                                      r.stderr.strip()[-400:]))
-    return r
+    return lib.run_transient(TPJB, CASE, BASE, extra, code)
 
 
 def h5(folder):
-    return lib.dump(DUMP, os.path.join(folder, "transient.h5"))[0]
+    return lib.h5_of(DUMP, folder)
 
 
 def profile(x):

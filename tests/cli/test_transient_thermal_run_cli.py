@@ -51,15 +51,11 @@ THD = ["--set", "model.level=thd", "--set", "transient.thermal=true"]
 
 
 def run(extra, case=CASE, base=THD, code=0):
-    r = subprocess.run([TPJB, "transient", case, *base, *extra], capture_output=True,
-                       text=True)
-    check(r.returncode == code, "%s: exit %d (%s)" % (" ".join(extra), r.returncode,
-                                                      r.stderr.strip()[-400:]))
-    return r
+    return lib.run_transient(TPJB, case, base, extra, code)
 
 
 def h5(folder):
-    return lib.dump(DUMP, os.path.join(folder, "transient.h5"))[0]
+    return lib.h5_of(DUMP, folder)
 
 
 def static(speed_rpm):

@@ -254,3 +254,17 @@ def same_h5_bits(h, hb, what):
     for k in bad:
         print("  %s differs" % k)
     check(not bad, "%s: transient.h5 bit-identical (%d datasets)" % (what, len(h)))
+
+
+def run_transient(tpjb, case, base, extra, code=0):
+    """tpjb transient CASE BASE... EXTRA...: checks the exit code (code)."""
+    r = subprocess.run([tpjb, "transient", case, *base, *extra], capture_output=True,
+                       text=True)
+    check(r.returncode == code, "%s: exit %d (%s)" % (" ".join(extra), r.returncode,
+                                                      r.stderr.strip()[-400:]))
+    return r
+
+
+def h5_of(dump_exe, folder):
+    """folder/transient.h5's datasets (dump's first part)."""
+    return dump(dump_exe, os.path.join(folder, "transient.h5"))[0]

@@ -35,6 +35,35 @@ static void vpe_open(const tpjb_allocator *al, tpjb_ctx **ctx, tpjb_case **c,
   CHECK_STATUS(tpjb_bearing_solve_static(*b, *ctx, *res), 0);
 }
 
+/* The case c with the pads' Young's modulus and density scaled (E_factor,
+ * rho_factor), created and solved statically in ctx. */
+static void vpe_scaled(tpjb_ctx *ctx, const tpjb_case *c, double E_factor,
+                       double rho_factor, tpjb_case **c2, tpjb_bearing_result **res2,
+                       tpjb_bearing **b2) {
+  *c2 = malloc(sizeof **c2);
+  *res2 = malloc(sizeof **res2);
+  **c2 = *c;
+  (*c2)->tehd.pad.E *= E_factor;
+  (*c2)->tehd.pad.rho *= rho_factor;
+  *b2 = NULL;
+  CHECK_STATUS(tpjb_bearing_create(*c2, ctx, b2), 0);
+  CHECK_STATUS(tpjb_bearing_solve_static(*b2, ctx, *res2), 0);
+}
+
+/* A case, its result and bearing freed (vpe_open's, vpe_scaled's). */
+static void vpe_free(tpjb_case *c, tpjb_bearing_result *res, tpjb_bearing **b) {
+  tpjb_bearing_destroy(b);
+  free(c);
+  free(res);
+}
+
+/* vpe_open's case, bearing, result and context freed. */
+static void vpe_close(tpjb_ctx **ctx, tpjb_case *c, tpjb_bearing_result *res,
+                      tpjb_bearing **b) {
+  vpe_free(c, res, b);
+  tpjb_ctx_destroy(ctx);
+}
+
 /* the dense J = dG/dy + cj dG/dy' at (y, yp) */
 static void vpe_dense_jacobian(tpjb_transient *T, double cj, N_Vector y, N_Vector yp,
                                double *dense) {
@@ -104,6 +133,28 @@ static double _Complex vpe_pencil(tpjb_transient *T, double _Complex s_guess) {
   N_VDestroy(y);
   N_VDestroy(yp);
   return sm;
+}
+
+/* The state of the Jacobian's check (new vectors *y, *yp): the base
+ * state off the equilibrium (the journal displaced by (2, -3) um, moving
+ * at (0.1, -0.2) mm/s), the modal states at the static pressure's
+ * projection, the rates 1e-3 (i mod 3); the caller deforms the modes and
+ * sets their rates. */
+static void vpe_fd_state(tpjb_transient *T, N_Vector *y, N_Vector *yp) {
+  const int m = T->m, N = T->N;
+  *y = N_VNew_Serial(N, T->sun);
+  *yp = N_VNew_Serial(N, T->sun);
+  double *yv = N_VGetArrayPointer(*y), *ypv = N_VGetArrayPointer(*yp);
+  N_VConst(0.0, *y);
+  tpjb_transient_base_state(T, yv);
+  double *at = N_VGetArrayPointer(T->atol);
+  tpjb__tr_pe_start(T, yv + 2 * m, NULL);
+  tpjb__tr_pe_start(T, yv + 2 * m, at + 2 * m);
+  yv[0] += 2e-6;
+  yv[1] -= 3e-6;
+  yv[m] = 1e-4;
+  yv[m + 1] = -2e-4;
+  for (int i = 0; i < N; i++) ypv[i] = 1e-3 * (i % 3);
 }
 
 /* The Jacobian at (y, yp) and cj against central differences of the

@@ -73,22 +73,14 @@ static int record(double t, int n, const double *x, const double *v, void *user)
  * equilibrium, moving, the modes deformed and moving apart */
 static void jacobian_fd(tpjb_transient *T) {
   const int m = T->m, N = T->N;
-  N_Vector y = N_VNew_Serial(N, T->sun), yp = N_VNew_Serial(N, T->sun);
+  N_Vector y, yp;
+  vpe_fd_state(T, &y, &yp);
   double *yv = N_VGetArrayPointer(y), *ypv = N_VGetArrayPointer(yp);
-  N_VConst(0.0, y);
-  tpjb_transient_base_state(T, yv);
-  double *at = N_VGetArrayPointer(T->atol);
-  tpjb__tr_pe_start(T, yv + 2 * m, NULL);
-  tpjb__tr_pe_start(T, yv + 2 * m, at + 2 * m);
+  const double *at = N_VGetArrayPointer(T->atol);
   const int nq = T->ne / 2;
-  yv[0] += 2e-6;
-  yv[1] -= 3e-6;
-  yv[m] = 1e-4;
-  yv[m + 1] = -2e-4;
   for (int k = 2 * m; k < 2 * m + nq; k++) yv[k] *= 1.0 + 0.05 * ((k % 5) - 2);
   for (int k = 2 * m + nq; k < N; k++) /* u: the rate of a 1e-3 change at omega_1 */
     yv[k] = 0.3 * ((k % 3) - 1) * at[k] / T->p.atol;
-  for (int i = 0; i < N; i++) ypv[i] = 1e-3 * (i % 3);
   for (int k = 2 * m; k < N; k++) ypv[k] = 20.0 * ((k % 3) - 1) * at[k] / at[2 * m];
   vpe_jacobian_check(T, y, yp, 2.0e4, nq, " (dynamic)");
   N_VDestroy(y);
@@ -328,13 +320,10 @@ int main(void) {
     const double d1 = apart(R, R2, xe, &amp);
     printf("steel pads: dynamic release %.3e m from the quasi-static (5-10 ms) of %.3e m "
            "(%ld and %ld steps)\n", d1, amp, td.steps, tq.steps);
-    tpjb_case *c2 = malloc(sizeof *c2);
-    tpjb_bearing_result *res2 = malloc(sizeof *res2);
-    *c2 = *c;
-    c2->tehd.pad.rho *= 1e-4;
-    tpjb_bearing *b2 = NULL;
-    CHECK_STATUS(tpjb_bearing_create(c2, ctx, &b2), 0);
-    CHECK_STATUS(tpjb_bearing_solve_static(b2, ctx, res2), 0);
+    tpjb_case *c2;
+    tpjb_bearing_result *res2;
+    tpjb_bearing *b2;
+    vpe_scaled(ctx, c, 1.0, 1e-4, &c2, &res2, &b2);
     CHECK(fabs(res2->h_min - res->h_min) <= 1e-12 * res->h_min);
     tpjb_system *S2 = tpjb_bearing_system(b2);
     CHECK_STATUS(release(S2, b2, TPJB_TRANSIENT_PADS_QUASI_STATIC, R, xe, &tq, ctx), 0);
@@ -345,16 +334,11 @@ int main(void) {
     CHECK(R->ns == R2->ns && R->ns > 100);
     CHECK(d1 > 1e-3 * amp);
     CHECK(d4 <= 0.1 * d1);
-    tpjb_bearing_destroy(&b2);
-    free(c2);
-    free(res2);
+    vpe_free(c2, res2, &b2);
   }
 
-  tpjb_bearing_destroy(&b);
-  free(c);
-  free(res);
   free(R);
   free(R2);
-  tpjb_ctx_destroy(&ctx);
+  vpe_close(&ctx, c, res, &b);
   return test_report("verify_transient_pad_dynamic");
 }

@@ -125,20 +125,11 @@ static int run_release(tpjb_system *S, tpjb_bearing *b, int mode, rec_t *R,
  * modal states deformed apart; label names the case in the report */
 static void jacobian_fd(tpjb_transient *T, const char *label) {
   const int m = T->m, N = T->N;
-  N_Vector y = N_VNew_Serial(N, T->sun), yp = N_VNew_Serial(N, T->sun);
+  N_Vector y, yp;
+  vpe_fd_state(T, &y, &yp);
   double *yv = N_VGetArrayPointer(y), *ypv = N_VGetArrayPointer(yp);
-  N_VConst(0.0, y);
-  tpjb_transient_base_state(T, yv);
-  double *at = N_VGetArrayPointer(T->atol);
-  tpjb__tr_pe_start(T, yv + 2 * m, NULL);
-  tpjb__tr_pe_start(T, yv + 2 * m, at + 2 * m);
-  /* off the equilibrium, moving, the pads deformed apart */
-  yv[0] += 2e-6;
-  yv[1] -= 3e-6;
-  yv[m] = 1e-4;
-  yv[m + 1] = -2e-4;
+  /* the pads deformed apart */
   for (int k = 2 * m; k < N; k++) yv[k] *= 1.0 + 0.05 * ((k % 5) - 2);
-  for (int i = 0; i < N; i++) ypv[i] = 1e-3 * (i % 3);
   for (int k = 2 * m; k < N; k++) ypv[k] = 20.0 * ((k % 3) - 1); /* q' */
   vpe_jacobian_check(T, y, yp, 2.0e4, 0, label);
   N_VDestroy(y);
@@ -312,13 +303,10 @@ int main(void) {
 
   /* ---- 3. E -> very large: the frozen release */
   {
-    tpjb_case *c2 = malloc(sizeof *c2);
-    tpjb_bearing_result *res2 = malloc(sizeof *res2);
-    *c2 = *c;
-    c2->tehd.pad.E *= 1e5;
-    tpjb_bearing *b2 = NULL;
-    CHECK_STATUS(tpjb_bearing_create(c2, ctx, &b2), 0);
-    CHECK_STATUS(tpjb_bearing_solve_static(b2, ctx, res2), 0);
+    tpjb_case *c2;
+    tpjb_bearing_result *res2;
+    tpjb_bearing *b2;
+    vpe_scaled(ctx, c, 1e5, 1.0, &c2, &res2, &b2);
     tpjb_system *S2 = tpjb_bearing_system(b2);
     double _Complex s1, s2;
     CHECK_STATUS(run_release(S2, b2, TPJB_TRANSIENT_PADS_FROZEN, R, xe, ctx, &s1), 0);
@@ -336,16 +324,11 @@ int main(void) {
     CHECK(R->ns == R2->ns && R->ns > 100);
     CHECK(d2 <= 1e-4 * a2);
     CHECK(cabs(s1 - s2) <= 1e-4 * cabs(s1));
-    tpjb_bearing_destroy(&b2);
-    free(c2);
-    free(res2);
+    vpe_free(c2, res2, &b2);
   }
 
-  tpjb_bearing_destroy(&b);
-  free(c);
-  free(res);
   free(R);
   free(R2);
-  tpjb_ctx_destroy(&ctx);
+  vpe_close(&ctx, c, res, &b);
   return test_report("verify_transient_pad_elastic");
 }
