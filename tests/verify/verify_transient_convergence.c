@@ -25,7 +25,16 @@
  * (ratios 1.7x, 84x, 0.8x at 5 ms): the local errors are damped out and
  * what is left at a given instant is not proportional to rtol; hence the
  * weakly damped case. The mesh (36 x 12 against the case's 72 x 24)
- * changes the film, not what is measured: every run is on the same mesh. */
+ * changes the film, not what is measured: every run is on the same mesh.
+ *
+ * The same four tolerances again with the film expansion at film_tol =
+ * rtol (a case's default, transient.md T17 "The default"), against the
+ * same exact reference: the same three assertions (measured errors
+ * 1.07e-4, 5.3e-6, 3.7e-7, 6.3e-8, order 1.08): the expansion's error
+ * scales with the tolerance, so it converges as the exact films do. On
+ * this growing-and-decaying whirl the expansion pauses most steps (about
+ * 80 expanded residuals a run, T17's pause rule): what is asserted is
+ * that the switching between models does not spoil the convergence. */
 #include "test.h"
 #include "tpjb/io.h"
 #include "tpjb/transient.h"
@@ -45,16 +54,21 @@ int main(void) {
   CHECK_STATUS(tpjb_bearing_solve_static(b, ctx, res), 0);
   tpjb_system *S = tpjb_bearing_system(b);
   const double t_fix = 0.3, rate = 1e3;
-  const double rt[5] = {1e-4, 1e-5, 1e-6, 1e-7, 1e-9};
-  double xs[5][TPJB_SYSTEM_MAX_DOFS], vs[5][TPJB_SYSTEM_MAX_DOFS];
+  /* runs 0-3 and the reference 4 on the exact films, 5-8 the expansion */
+  const double rt[9] = {1e-4, 1e-5, 1e-6, 1e-7, 1e-9, 1e-4, 1e-5, 1e-6, 1e-7};
+  double xs[9][TPJB_SYSTEM_MAX_DOFS], vs[9][TPJB_SYSTEM_MAX_DOFS];
   tpjb_system_map mapc; /* a copy: the transient's map dies with it */
   const tpjb_system_map *map = &mapc;
   vt_trace *tr = vt_trace_new(8);
   int n = 0;
-  for (int r = 0; r < 5; r++) {
+  for (int r = 0; r < 9; r++) {
     tpjb_transient_params tp;
     tpjb_transient_params_default(&tp);
     tp.rtol = rt[r];
+    if (r > 4) {
+      tp.film_model = TPJB_TRANSIENT_FILM_EXPANSION;
+      tp.film_tol = rt[r];
+    }
     tpjb_transient *T = NULL;
     CHECK_STATUS(tpjb_transient_create(S, NULL, &tp, ctx, &T), 0);
     mapc = *tpjb_transient_map(T);
@@ -70,37 +84,42 @@ int main(void) {
     CHECK(tr->ns == 2);
     memcpy(xs[r], tr->x + n, sizeof(double) * (size_t)n);
     memcpy(vs[r], tr->v + n, sizeof(double) * (size_t)n);
-    printf("rtol %.0e: X %.9e m, Y %.9e m; %ld steps, %ld rejected, %ld nlfails, %ld residuals, %ld "
-           "jacobians (film: %ld expanded, %ld renewals, %ld checks, %ld paused), %.2f s wall\n", rt[r],
+    printf("%s rtol %.0e: X %.9e m, Y %.9e m; %ld steps, %ld rejected, %ld nlfails, %ld residuals, %ld "
+           "jacobians (film: %ld expanded, %ld renewals, %ld checks, %ld paused), %.2f s wall\n",
+           r > 4 ? "expansion" : "exact", rt[r],
            xs[r][0], xs[r][1], st.steps, st.rejected, st.nonlinear_fails, st.residuals, st.jacobians,
            st.film_expanded, st.film_refreshes, st.film_checks, st.film_paused, st.wall);
     tpjb_transient_destroy(&T);
   }
-  double err[4], sl = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int r = 0; r < 4; r++) {
-    double e = 0;
-    for (int i = 0; i < n; i++) {
-      const double xsc = map->dof[i].x_scale;
-      e = fmax(e, fabs(xs[r][i] - xs[4][i]) / xsc);
-      e = fmax(e, fabs(vs[r][i] - vs[4][i]) / (xsc * rate));
+  for (int m = 0; m < 2; m++) { /* the exact films, the expansion */
+    const int o = m ? 5 : 0;
+    double err[4], sl = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int r = 0; r < 4; r++) {
+      double e = 0;
+      for (int i = 0; i < n; i++) {
+        const double xsc = map->dof[i].x_scale;
+        e = fmax(e, fabs(xs[o + r][i] - xs[4][i]) / xsc);
+        e = fmax(e, fabs(vs[o + r][i] - vs[4][i]) / (xsc * rate));
+      }
+      err[r] = e;
+      const double lx = log10(rt[r]), ly = log10(e);
+      sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
     }
-    err[r] = e;
-    const double lx = log10(rt[r]), ly = log10(e);
-    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+    sl = (4 * sxy - sx * sy) / (4 * sxx - sx * sx);
+    printf("%s films:\n", m ? "expansion" : "exact");
+    for (int r = 0; r < 4; r++)
+      printf("rtol %.0e: error %.3e%s", rt[r], err[r], r ? "" : "\n");
+    for (int r = 1; r < 4; r++) {
+      printf(" (%.1fx)\n", err[r - 1] / err[r]);
+      CHECK(err[r] * 3 <= err[r - 1]);
+    }
+    const double ref_err = err[3] * pow(1e-2, sl);
+    printf("observed order in rtol %.3f; the reference's estimated error %.2e (%.2f %% of "
+           "the smallest); %.2f s wall\n", sl, ref_err, 100 * ref_err / err[3],
+           tpjb_wall_time() - wall0);
+    CHECK(sl >= 0.7 && sl <= 1.3);
+    CHECK(ref_err < 0.05 * err[3]);
   }
-  sl = (4 * sxy - sx * sy) / (4 * sxx - sx * sx);
-  for (int r = 0; r < 4; r++)
-    printf("rtol %.0e: error %.3e%s", rt[r], err[r], r ? "" : "\n");
-  for (int r = 1; r < 4; r++) {
-    printf(" (%.1fx)\n", err[r - 1] / err[r]);
-    CHECK(err[r] * 3 <= err[r - 1]);
-  }
-  const double ref_err = err[3] * pow(1e-2, sl);
-  printf("observed order in rtol %.3f; the reference's estimated error %.2e (%.2f %% of "
-         "the smallest); %.2f s wall\n", sl, ref_err, 100 * ref_err / err[3],
-         tpjb_wall_time() - wall0);
-  CHECK(sl >= 0.7 && sl <= 1.3);
-  CHECK(ref_err < 0.05 * err[3]);
 
   vt_trace_free(tr);
   tpjb_bearing_destroy(&b);
