@@ -133,6 +133,15 @@ const tpjb_journal_morton_state *tpjb_journal_morton_last(const tpjb_journal_mor
  * the rotor gives it at each thermal step (thermal_transient.md §12).
  * The window's warm start and the film's fields carry on. */
 void tpjb_journal_morton_set_window(tpjb_journal_morton *m, const tpjb_transient_params *tp);
+/* The windows' speed (rad/s, > 0; exit 2 otherwise): their period
+ * 2 pi / speed, so their length (`revolutions` turns) and sampling
+ * (`phases` a turn) follow it; the n = 1 state, the warm start and the
+ * film's fields carry on (thermal_transient.md §9). Created at the
+ * bearing's speed; tpjb_journal_morton_step sets it at each step to the
+ * speed of the bearing it steps (the window's film turns at that speed:
+ * along a profile the step's end, §4). No allocation. */
+int tpjb_journal_morton_set_speed(tpjb_journal_morton *m, double speed, tpjb_ctx *ctx);
+double tpjb_journal_morton_speed(const tpjb_journal_morton *m); /* rad/s */
 /* The radial cells of TT10 (the state is 2 cells). */
 int tpjb_journal_morton_cells(const tpjb_journal_morton *m);
 /* The phase convention (thermal_transient.md §8). The high spot is the

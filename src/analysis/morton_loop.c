@@ -356,3 +356,54 @@ void tpjb__morton_verdict(long n, const double *t, const double *z, double frac,
              sa, se, te - v->fit_from);
   }
 }
+
+/* ---- the verdict along a speed profile (M12) --------------------------- */
+
+void tpjb__morton_verdict_profile(long n, const double *t, const double *z,
+                                  const double *rpm, double frac, double min_plateau,
+                                  tpjb_io_transient_morton *v) {
+  const double *speed = rpm;
+  if (n < 2 || !speed) {
+    tpjb__morton_verdict(n, t, z, frac, v);
+    return;
+  }
+  const double te = t[n - 1], t0 = (1.0 - frac) * te, we = speed[n - 1];
+  const double tolw = 1e-12 * fabs(we);
+  /* the first row of the last plateau: the rows at the final speed */
+  long kp = n - 1;
+  while (kp > 0 && fabs(speed[kp - 1] - we) <= tolw) kp--;
+  /* the fit of the last third takes its rows from t0 and the one before
+   * (tpjb__morton_verdict): constant speed over them, the fit as at one
+   * speed (bit for bit) */
+  long k0 = 0;
+  while (k0 < n - 1 && t[k0] < t0) k0++;
+  if (k0 > 0 && t[k0] > t0) k0--;
+  if (kp <= k0) {
+    tpjb__morton_verdict(n, t, z, frac, v);
+    return;
+  }
+  const double len = te - t[kp];
+  if (len >= min_plateau) { /* the last plateau whole */
+    tpjb__morton_verdict(n - kp, t + kp, z + 2 * kp, 1.0, v);
+    char r[sizeof v->reason];
+    memcpy(r, v->reason, sizeof r);
+    r[sizeof r - 1] = '\0';
+    const int k = snprintf(v->reason, sizeof v->reason, "the last plateau (%.6g rpm): ", we);
+    if (k > 0 && (size_t)k < sizeof v->reason) {
+      const size_t room = sizeof v->reason - (size_t)k - 1, lr = strlen(r);
+      const size_t c = lr < room ? lr : room;
+      memcpy(v->reason + k, r, c);
+      v->reason[(size_t)k + c] = '\0';
+    }
+    return;
+  }
+  tpjb__morton_verdict(n, t, z, frac, v); /* the change, for the record */
+  v->verdict = TPJB_IO_MORTON_UNDECIDED;
+  v->growth_rate = v->growth_rate_error = v->phase_drift = NAN;
+  v->fit_points = 0;
+  snprintf(v->reason, sizeof v->reason,
+           "the speed changes in the last third; the last plateau (%.6g rpm from "
+           "%.4g s) is %.3g s, shorter than the journal's n = 1 time constant "
+           "%.3g s: hold the speed longer",
+           we, t[kp], len, min_plateau);
+}

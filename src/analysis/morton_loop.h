@@ -66,4 +66,14 @@ double tpjb__morton_time_constant(double R, double k, double rho_c, double H);
 void tpjb__morton_verdict(long n, const double *t, const double *z, double frac,
                           tpjb_io_transient_morton *v);
 
+/* The verdict along a speed profile (rpm[k] the speed of row k; NULL: at
+ * one speed). The speed constant over the rows of the last part (frac):
+ * tpjb__morton_verdict. Otherwise the last plateau (the rows at the final
+ * speed) whole when it lasts at least min_plateau (s: the journal's n = 1
+ * time constant), its reason prefixed with the plateau; shorter: undecided
+ * with that reason (morton.md M12). */
+void tpjb__morton_verdict_profile(long n, const double *t, const double *z,
+                                  const double *rpm, double frac, double min_plateau,
+                                  tpjb_io_transient_morton *v);
+
 #endif

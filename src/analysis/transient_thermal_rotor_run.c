@@ -493,7 +493,11 @@ int tpjb_analysis_transient_thermal_rotor_run(const tpjb_io_rotor_case *rc,
         st = tpjb__morton_loop_steady(a->loop, i, &d->journal_dT_fd, &d->journal_phase_fd, ctx);
     }
     for (int j = 0; j < mo->n_response; j++) mo->response[j] = lo->resp[j];
-    tpjb__morton_verdict(ns, a->s[0].time, a->Tv[bmax], 1.0 / 3.0, mo);
+    /* along a profile: the last third at one speed, else the last plateau
+     * of at least the fitted journal's n = 1 time constant (M12) */
+    tpjb__morton_verdict_profile(ns, a->s[0].time, a->Tv[bmax],
+                                 a->t.n_speed >= 2 ? a->s[0].speed_rpm : NULL, 1.0 / 3.0,
+                                 mo->time_constant[bmax], mo);
     mo->bearing = bmax;
     a->doc.morton = mo;
   }

@@ -4,8 +4,8 @@
  * mapping sets its step control (tol, first_step, max_step) and the
  * journal's heated length. A thermal transient takes a speed or a
  * speed profile (every speed > 0: the quasi-static film needs a turning
- * journal) and no forces; a profile with the rotating journal, a speed
- * of 0 or forces in the section are located errors here. */
+ * journal; with the rotating journal as well) and no forces; a speed of 0
+ * or forces in the section are located errors here. */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -71,8 +71,8 @@ static int check_profile(rd *r, struct fy_node *seq) {
   return st;
 }
 
-/* A thermal transient's section: a speed or a profile of speeds > 0 (not
- * with the rotating journal), no forces (located at the section's keys). */
+/* A thermal transient's section: a speed or a profile of speeds > 0 (with
+ * or without the rotating journal), no forces (located at the section's keys). */
 static int check_siblings(rd *r, const item *it, tpjb_io_transient_thermal *th) {
   item a;
   struct fy_node *root = fy_document_root(r->fyd);
@@ -82,13 +82,8 @@ static int check_siblings(rd *r, const item *it, tpjb_io_transient_thermal *th) 
   th->checkpoint_given = tpjb__map_pair(tr, "checkpoint_interval") != NULL;
   struct fy_node_pair *sp = tpjb__map_pair(tr, "speed");
   if (sp && fy_node_get_type(fy_node_pair_value(sp)) == FYNT_SEQUENCE) {
-    if (th->rotating.on) {
-      tpjb__find_path(r, "transient.speed", 15, &a);
-      return tpjb__fail_at(r, &a, "transient.speed",
-                           "the rotating journal (transient.thermal."
-                           "rotating_journal) runs at one speed: give a value, "
-                           "not a profile");
-    }
+    /* with the rotating journal too: its windows run at each step's speed
+     * (thermal_transient.md §9) */
     int st = check_profile(r, fy_node_pair_value(sp));
     if (st) return st;
   }

@@ -5,8 +5,8 @@
  * journal unbalance in the rotating journal (the rotor's unbalance drives
  * it, thermal_transient.md §12); each error located at the key. A speed
  * profile's points are checked with the section
- * (schema_transient_thermal.c: every speed > 0; none with the rotating
- * journal). */
+ * (schema_transient_thermal.c: every speed > 0, with the rotating
+ * journals too). */
 #include <stdio.h>
 #include <string.h>
 

@@ -20,7 +20,7 @@ struct tpjb_journal_morton {
   tpjb_journal_morton_state s;
   /* the window in progress */
   tpjb_bearing *b;
-  double period, t_end;
+  double speed, period, t_end; /* rad/s, s: the windows' speed and period */
   double acc[2][4];      /* flux sums of the last two revolutions */
   double z[2], zsum[2], zv[2];
   int nacc[2], status, have_end;
@@ -92,7 +92,8 @@ int tpjb_journal_morton_create(tpjb_bearing *b, const tpjb_journal_morton_params
     tpjb_journal_morton_destroy(&m);
     return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "rotating journal: out of memory");
   }
-  m->period = 2.0 * TPJB_PI / c->operating.speed;
+  m->speed = c->operating.speed;
+  m->period = 2.0 * TPJB_PI / m->speed;
   m->sub = p->film_capacity ? p->film_substeps : 1;
   *out = m;
   return TPJB_SUCCESS;
@@ -125,6 +126,22 @@ void tpjb_journal_morton_set_window(tpjb_journal_morton *m, const tpjb_transient
 }
 
 int tpjb_journal_morton_cells(const tpjb_journal_morton *m) { return m ? m->nr : 0; }
+
+int tpjb_journal_morton_set_speed(tpjb_journal_morton *m, double speed, tpjb_ctx *ctx) {
+  if (!m) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotating journal: NULL argument");
+  if (!(speed > 0.0) || !isfinite(speed))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "rotating journal: window speed %g rad/s (must be > 0)", speed);
+  if (speed == m->speed) return TPJB_SUCCESS; /* the same period, bit for bit */
+  /* only the windows' period changes: the n = 1 state (the rotor frame's
+   * temperature), the warm start (a whole number of turns: shaft angle 0)
+   * and the film's fields (BDF2 at variable steps) carry on */
+  m->speed = speed;
+  m->period = 2.0 * TPJB_PI / speed;
+  return TPJB_SUCCESS;
+}
+
+double tpjb_journal_morton_speed(const tpjb_journal_morton *m) { return m ? m->speed : NAN; }
 
 const tpjb_journal_morton_state *tpjb_journal_morton_last(const tpjb_journal_morton *m) {
   return m ? &m->s : NULL;
@@ -302,10 +319,14 @@ int tpjb_journal_morton_step(void *user, tpjb_bearing *b, double t, double dt_ef
   (void)t;
   tpjb_journal_morton *m = user;
   const int M = m->p.phases;
+  /* the window at the step's speed: the bearing's, which the stepper set
+   * to the profile's speed at the step's end (thermal_transient.md §4, §9) */
+  int st = tpjb_journal_morton_set_speed(m, tpjb_bearing_case(b)->operating.speed, ctx);
+  if (st < 0) return st;
   tpjb_system *S = tpjb_bearing_system(b);
   if (!S) return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "rotating journal: no bearing system");
   tpjb_transient *tr = NULL;
-  int st = tpjb_transient_create(S, NULL, &m->p.tp, ctx, &tr);
+  st = tpjb_transient_create(S, NULL, &m->p.tp, ctx, &tr);
   if (st < 0) return st;
   const int n = tpjb_transient_n_state(tr);
   if (!m->x_end || m->n_x != n) {
