@@ -67,6 +67,14 @@ if(HDF5_FOUND)
   # transient.thermal.rotating_journal: the journal's hot spot
   tpjb_cli_test(cli_transient_morton test_transient_morton_cli.py LABELS verify TIMEOUT 600
                 ARGS ${h5})
+  # the rotating journal along a speed profile: a constant profile bit for
+  # bit, 6000 -> 8000 rpm held against the frequency domain and 8000 rpm
+  tpjb_cli_test(cli_transient_morton_profile test_transient_morton_profile_cli.py
+                LABELS verify slow TIMEOUT 900 ARGS ${h5})
+  # the same on rotor-paper000-w1-tehd: the loop along a profile, the verdict
+  # over the last plateau
+  tpjb_cli_test(cli_transient_morton_profile_rotor test_transient_morton_profile_cli.py
+                LABELS verify slow TIMEOUT 1200 ARGS ${h5} rotor)
 endif()
 tpjb_cli_test(cli_level1 test_level1_cli.sh LABELS unit)
 tpjb_cli_test(cli_envelope test_envelope_cli.sh LABELS unit TIMEOUT 600)

@@ -16,7 +16,11 @@ the supply plant), its first 3 s:
   * refusals (exit 2, located FILE:LINE:COL: key): an HD bearing on the
     rotor (rotor.bearings[1].case), a journal unbalance in
     transient.thermal.rotating_journal (the rotor's drives it), a
-    speed profile with the rotating journals; --resume with them (exit 2).
+    speed of 0 rpm in a profile with the rotating journals
+    (transient.speed[2][2]); --resume with them (exit 2);
+  * a constant profile [[0 s, 8000 rpm], [1.5 s, 8000 rpm]] with the
+    rotating journals: the single-speed run's transient.h5 and
+    transient.morton bit for bit (thermal_transient.md §12).
     Speed profiles, segments and --resume without them:
     cli_transient_thermal_rotor_profile;
   * the rotating journals (thermal_transient.md §12):
@@ -107,6 +111,19 @@ with tempfile.TemporaryDirectory() as tmp:
     print("journal dT %s; morton %s (%s)" % ([round(e["dT_C"], 5) for e in jd], mo["verdict"],
                                             mo["reason"]))
 
+    # a constant profile: the single-speed run bit for bit (§12)
+    cp = os.path.join(tmp, "cp")
+    rc = subprocess.run([TPJB, "transient", CASE, *SETS, "--set",
+                         "transient.speed=[[0 s, 8000 rpm], [1.5 s, 8000 rpm]]", "-o", cp],
+                        capture_output=True, text=True)
+    check(rc.returncode == 0, "constant profile: exit %d: %s" % (rc.returncode, rc.stderr[-500:]))
+    lib.same_h5(lib.dump(DUMP, os.path.join(out, "transient.h5"))[0],
+                lib.dump(DUMP, os.path.join(cp, "transient.h5"))[0], "constant profile")
+    mc = json.load(open(os.path.join(cp, "summary.json")))["transient"]
+    check(mc["morton"] == mo and
+          mc["journal_temperature_difference"] == tr["journal_temperature_difference"],
+          "constant profile: the same transient.morton and journal dT")
+
     # refusals, located
     os.makedirs(os.path.join(tmp, "r"))  # a folder without a checkpoint
     text = open(os.path.join("cases", CASE + ".yaml")).read()
@@ -114,7 +131,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for tag, old, new in (
             ("hd", "case: florence-five-pad-tehd", "case: florence-five-pad"),
             ("rotating", "    rotating_journal: {}\n", "    rotating_journal: {unbalance: 2e-4}\n"),
-            ("profile", "  speed: 8000 rpm\n", "  speed: [[0 s, 8000 rpm], [3 s, 9000 rpm]]\n")):
+            ("profile", "  speed: 8000 rpm\n", "  speed: [[0 s, 8000 rpm], [3 s, 0 rpm]]\n")):
         check(old in text, "%s: the built-in has %r" % (tag, old))
         files[tag] = os.path.join(tmp, tag + ".yaml")
         with open(files[tag], "w") as fo:
@@ -125,10 +142,8 @@ with tempfile.TemporaryDirectory() as tmp:
             ("the rotating journal", [files["rotating"]],
              r"rotating\.yaml:\d+:\d+: transient\.thermal\.rotating_journal\.unbalance: a journal "
              r"unbalance is for a bearing case"),
-            ("a speed profile", [files["profile"]],
-             r"profile\.yaml:\d+:\d+: transient\.speed: (a thermal transient of a rotor case runs "
-             r"at one speed|the rotating journal \(transient\.thermal\.rotating_journal\) runs at "
-             r"one speed)"),
+            ("0 rpm in a speed profile", [files["profile"]],
+             r"profile\.yaml:\d+:\d+: transient\.speed\[2\]\[2\]: expected a speed > 0 rpm"),
             ("--resume", [CASE, "-o", os.path.join(tmp, "r"), "--resume"], r"no checkpoints")):
         rr = subprocess.run([TPJB, "transient", *argv, *SETS], capture_output=True, text=True)
         check(rr.returncode == 2, "%s: exit %d: %s" % (what, rr.returncode, rr.stderr))

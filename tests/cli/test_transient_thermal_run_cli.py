@@ -12,7 +12,7 @@ state) and at TEHD (the pads' nodal temperatures too):
   * a constant profile [[0 s, 8000 rpm], [100 s, 8000 rpm]] gives the
     single-speed run's transient.h5 bit for bit;
   * refusals (exit 2, located): a profile reaching 0 rpm
-    (transient.speed[2][2]), a profile with the rotating journal;
+    (transient.speed[2][2]);
   * runs in segments (checkpoint_interval 30 s): the end within 0.01 K of
     the run in one segment; killed (SIGKILL) after its first segment's
     checkpoint, or stopped (SIGINT, exit 130, the files at the last
@@ -216,14 +216,8 @@ with tempfile.TemporaryDirectory() as tmp:
              "transient.speed=[[0 s, 8000 rpm], [10 s, 0 rpm]]"], code=2)
     check("transient.speed[2][2]: expected a speed > 0 rpm" in r.stderr,
           "0 rpm located: %s" % r.stderr.strip())
-    r = subprocess.run([TPJB, "transient", CASE, "--set", "model.level=thd", "--set",
-                        "transient.duration=10 s", "--set",
-                        "transient.thermal.rotating_journal.unbalance=1e-4", "--set",
-                        "transient.speed=[[0 s, 8000 rpm], [5 s, 7000 rpm]]"],
-                       capture_output=True, text=True)
-    check(r.returncode == 2 and "transient.speed: the rotating journal" in r.stderr,
-          "profile with the rotating journal: exit %d (%s)" % (r.returncode,
-                                                               r.stderr.strip()))
+    # (a profile with the rotating journal is no longer refused: its windows
+    # run at each step's speed, cli_transient_morton_profile)
     # ---- segments, checkpoint and --resume ---------------------------------
     SEG = ["--set", "transient.duration=300 s", "--set",
            "transient.checkpoint_interval=30 s"]

@@ -14,3 +14,6 @@ tpjb_test(test_api684 SOURCES test_api684.c LABELS unit)
 target_link_libraries(test_api684 PRIVATE PkgConfig::JANSSON)
 # tpjb stability in one call: steps in order, the folder hook, the files
 tpjb_test(test_stability_run SOURCES test_stability_run.c LABELS unit)
+# the Morton verdict along a speed profile (morton.md M12): the last third
+# at one speed, else the last plateau, else undecided
+tpjb_test(test_morton_verdict_profile SOURCES test_morton_verdict_profile.c LABELS unit)
