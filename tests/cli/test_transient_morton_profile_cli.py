@@ -3,7 +3,7 @@ profile, a bearing case (docs/theory/thermal_transient.md §4, §9):
   * a constant profile [[0 s, 8000 rpm], [10 s, 8000 rpm]] writes the
     single-speed run's transient.h5 bit for bit;
   * 6000 rpm to 20 s, ramped to 8000 rpm at 25 s, held to 150 s (about
-    seven n = 1 time constants of the journal at 8000 rpm): rows on both
+    four n = 1 time constants of the journal, 31 s): rows on both
     corners at the profile's speeds; the hot spot at the 6000 rpm plateau's
     end well below the end's (the orbit grows with the speed); at the end
     dT and phase within 1 % and 1 deg of the frequency-domain estimate at
@@ -28,6 +28,7 @@ Usage: test_transient_morton_profile_cli.py TPJB TRANSIENT_H5_DUMP [rotor]"""
 import json
 import math
 import os
+import struct
 import subprocess
 import sys
 import tempfile
@@ -40,6 +41,17 @@ CASE = "florence-five-pad"
 SETS = ["--set", "model.level=thd", "--set",
         "transient.thermal.rotating_journal.unbalance=2e-4"]
 G = "/bearings/journal/thermal/"
+
+
+def same_bits(h, hb, what):
+    """Both files hold the same datasets, every value the same bits (NaN
+    included, which == would call different)."""
+    check(sorted(hb) == sorted(h), "%s: datasets" % what)
+    bad = [k for k in h if k in hb and
+           [struct.pack("<d", x) for x in h[k][2]] != [struct.pack("<d", x) for x in hb[k][2]]]
+    for k in bad:
+        print("  %s differs" % k)
+    check(not bad, "%s: transient.h5 bit for bit (%d datasets differ)" % (what, len(bad)))
 
 
 def run(args, code=0):
@@ -102,7 +114,7 @@ with tempfile.TemporaryDirectory() as tmp:
     run(["--set", "transient.duration=20 s", "--set",
          "transient.speed=[[0 s, 8000 rpm], [10 s, 8000 rpm]]", "-o", const])
     h1 = lib.dump(DUMP, os.path.join(one, "transient.h5"))[0]
-    lib.same_h5(h1, lib.dump(DUMP, os.path.join(const, "transient.h5"))[0],
+    same_bits(h1, lib.dump(DUMP, os.path.join(const, "transient.h5"))[0],
                 "constant profile")
     check(jd(one) == jd(const), "constant profile: the same summary entry")
     # ---- 6000 -> 8000 rpm, held; against the frequency domain and 8000 rpm --

@@ -32,6 +32,7 @@ Usage: test_transient_thermal_rotor_cli.py TPJB TRANSIENT_H5_DUMP"""
 import json
 import os
 import re
+import struct
 import subprocess
 import sys
 import tempfile
@@ -43,6 +44,17 @@ TPJB, DUMP = sys.argv[1], sys.argv[2]
 CASE = "rotor-paper000-w1-tehd"
 SETS = ["--set", "transient.duration=3 s"]
 NAMES = ["NDE", "DE"]
+
+
+def same_bits(h, hb, what):
+    """Both files hold the same datasets, every value the same bits (NaN
+    included, which == would call different)."""
+    check(sorted(hb) == sorted(h), "%s: datasets" % what)
+    bad = [k for k in h if k in hb and
+           [struct.pack("<d", x) for x in h[k][2]] != [struct.pack("<d", x) for x in hb[k][2]]]
+    for k in bad:
+        print("  %s differs" % k)
+    check(not bad, "%s: transient.h5 bit for bit (%d datasets differ)" % (what, len(bad)))
 
 with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "o")
@@ -117,7 +129,7 @@ with tempfile.TemporaryDirectory() as tmp:
                          "transient.speed=[[0 s, 8000 rpm], [1.5 s, 8000 rpm]]", "-o", cp],
                         capture_output=True, text=True)
     check(rc.returncode == 0, "constant profile: exit %d: %s" % (rc.returncode, rc.stderr[-500:]))
-    lib.same_h5(lib.dump(DUMP, os.path.join(out, "transient.h5"))[0],
+    same_bits(lib.dump(DUMP, os.path.join(out, "transient.h5"))[0],
                 lib.dump(DUMP, os.path.join(cp, "transient.h5"))[0], "constant profile")
     mc = json.load(open(os.path.join(cp, "summary.json")))["transient"]
     check(mc["morton"] == mo and
