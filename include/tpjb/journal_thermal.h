@@ -64,7 +64,8 @@ tpjb_journal_thermal_last_balance(const tpjb_journal_thermal *j);
  * Each thermal step (the hook of tpjb_thermal_transient_params.extra_step)
  * runs a window of the mechanical transient (transient.h) on the bearing's
  * system at the step's static solution (its THD field frozen: viscosity
- * follows the temperatures), `revolutions` long from the end state of the
+ * follows the temperatures) and at its bearing's speed (along a profile
+ * the step's end speed), `revolutions` long from the end state of the
  * last window (shaft angle 0 at each window's start), samples the last
  * revolution at `phases` shaft angles, evaluates the film's flux into the
  * journal at each (tpjb_bearing_journal_flux), averages it in the rotor
