@@ -64,7 +64,8 @@ tpjb_journal_thermal_last_balance(const tpjb_journal_thermal *j);
  * Each thermal step (the hook of tpjb_thermal_transient_params.extra_step)
  * runs a window of the mechanical transient (transient.h) on the bearing's
  * system at the step's static solution (its THD field frozen: viscosity
- * follows the temperatures), `revolutions` long from the end state of the
+ * follows the temperatures) and at its bearing's speed (along a profile
+ * the step's end speed), `revolutions` long from the end state of the
  * last window (shaft angle 0 at each window's start), samples the last
  * revolution at `phases` shaft angles, evaluates the film's flux into the
  * journal at each (tpjb_bearing_journal_flux), averages it in the rotor
@@ -133,6 +134,15 @@ const tpjb_journal_morton_state *tpjb_journal_morton_last(const tpjb_journal_mor
  * the rotor gives it at each thermal step (thermal_transient.md §12).
  * The window's warm start and the film's fields carry on. */
 void tpjb_journal_morton_set_window(tpjb_journal_morton *m, const tpjb_transient_params *tp);
+/* The windows' speed (rad/s, > 0; exit 2 otherwise): their period
+ * 2 pi / speed, so their length (`revolutions` turns) and sampling
+ * (`phases` a turn) follow it; the n = 1 state, the warm start and the
+ * film's fields carry on (thermal_transient.md §9). Created at the
+ * bearing's speed; tpjb_journal_morton_step sets it at each step to the
+ * speed of the bearing it steps (the window's film turns at that speed:
+ * along a profile the step's end, §4). No allocation. */
+int tpjb_journal_morton_set_speed(tpjb_journal_morton *m, double speed, tpjb_ctx *ctx);
+double tpjb_journal_morton_speed(const tpjb_journal_morton *m); /* rad/s */
 /* The radial cells of TT10 (the state is 2 cells). */
 int tpjb_journal_morton_cells(const tpjb_journal_morton *m);
 /* The phase convention (thermal_transient.md §8). The high spot is the

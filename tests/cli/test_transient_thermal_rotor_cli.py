@@ -16,10 +16,15 @@ the supply plant), its first 3 s:
   * refusals (exit 2, located FILE:LINE:COL: key): an HD bearing on the
     rotor (rotor.bearings[1].case), a journal unbalance in
     transient.thermal.rotating_journal (the rotor's drives it), a
-    speed profile with the rotating journals; --resume with them from a
-    folder without a checkpoint (exit 2). Speed profiles, segments and
-    --resume without them: cli_transient_thermal_rotor_profile; with
-    them: cli_transient_morton_resume;
+    speed of 0 rpm in a profile with the rotating journals
+    (transient.speed[2][2]); --resume with them from a folder without a
+    checkpoint (exit 2);
+  * a constant profile [[0 s, 8000 rpm], [1.5 s, 8000 rpm]] with the
+    rotating journals: the single-speed run's transient.h5 and
+    transient.morton bit for bit (thermal_transient.md §12).
+    Speed profiles, segments and --resume without them:
+    cli_transient_thermal_rotor_profile; with them:
+    cli_transient_morton_resume;
   * the rotating journals (thermal_transient.md §12):
     transient.journal_temperature_difference per bearing, transient.morton,
     the last rows of journal_dT and bow_unbalance equal to the summary,
@@ -35,6 +40,7 @@ Usage: test_transient_thermal_rotor_cli.py TPJB TRANSIENT_H5_DUMP"""
 import json
 import os
 import re
+import struct
 import subprocess
 import sys
 import tempfile
@@ -47,6 +53,17 @@ CASE = "rotor-paper000-w1-tehd"
 SETS = ["--set", "transient.duration=3 s"]
 NAMES = ["NDE", "DE"]
 lib.lsan_suppress_plotting()  # --plots under an ASan build
+
+
+def same_bits(h, hb, what):
+    """Both files hold the same datasets, every value the same bits (NaN
+    included, which == would call different)."""
+    check(sorted(hb) == sorted(h), "%s: datasets" % what)
+    bad = [k for k in h if k in hb and
+           [struct.pack("<d", x) for x in h[k][2]] != [struct.pack("<d", x) for x in hb[k][2]]]
+    for k in bad:
+        print("  %s differs" % k)
+    check(not bad, "%s: transient.h5 bit for bit (%d datasets differ)" % (what, len(bad)))
 
 with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "o")
@@ -131,6 +148,19 @@ with tempfile.TemporaryDirectory() as tmp:
                             "thermal_morton_" + name)
         print("thermal_morton_%s: dT and phase read back within %.3f px" % (name, w))
 
+    # a constant profile: the single-speed run bit for bit (§12)
+    cp = os.path.join(tmp, "cp")
+    rc = subprocess.run([TPJB, "transient", CASE, *SETS, "--set",
+                         "transient.speed=[[0 s, 8000 rpm], [1.5 s, 8000 rpm]]", "-o", cp],
+                        capture_output=True, text=True)
+    check(rc.returncode == 0, "constant profile: exit %d: %s" % (rc.returncode, rc.stderr[-500:]))
+    same_bits(lib.dump(DUMP, os.path.join(out, "transient.h5"))[0],
+                lib.dump(DUMP, os.path.join(cp, "transient.h5"))[0], "constant profile")
+    mc = json.load(open(os.path.join(cp, "summary.json")))["transient"]
+    check(mc["morton"] == mo and
+          mc["journal_temperature_difference"] == tr["journal_temperature_difference"],
+          "constant profile: the same transient.morton and journal dT")
+
     # refusals, located
     os.makedirs(os.path.join(tmp, "r"))  # a folder without a checkpoint
     text = open(os.path.join("cases", CASE + ".yaml")).read()
@@ -138,7 +168,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for tag, old, new in (
             ("hd", "case: florence-five-pad-tehd", "case: florence-five-pad"),
             ("rotating", "    rotating_journal: {}\n", "    rotating_journal: {unbalance: 2e-4}\n"),
-            ("profile", "  speed: 8000 rpm\n", "  speed: [[0 s, 8000 rpm], [3 s, 9000 rpm]]\n")):
+            ("profile", "  speed: 8000 rpm\n", "  speed: [[0 s, 8000 rpm], [3 s, 0 rpm]]\n")):
         check(old in text, "%s: the built-in has %r" % (tag, old))
         files[tag] = os.path.join(tmp, tag + ".yaml")
         with open(files[tag], "w") as fo:
@@ -149,10 +179,8 @@ with tempfile.TemporaryDirectory() as tmp:
             ("the rotating journal", [files["rotating"]],
              r"rotating\.yaml:\d+:\d+: transient\.thermal\.rotating_journal\.unbalance: a journal "
              r"unbalance is for a bearing case"),
-            ("a speed profile", [files["profile"]],
-             r"profile\.yaml:\d+:\d+: transient\.speed: (a thermal transient of a rotor case runs "
-             r"at one speed|the rotating journal \(transient\.thermal\.rotating_journal\) runs at "
-             r"one speed)"),
+            ("0 rpm in a speed profile", [files["profile"]],
+             r"profile\.yaml:\d+:\d+: transient\.speed\[2\]\[2\]: expected a speed > 0 rpm"),
             ("--resume without a checkpoint", [CASE, "-o", os.path.join(tmp, "r"), "--resume"],
              r"no checkpoint to resume from")):
         rr = subprocess.run([TPJB, "transient", *argv, *SETS], capture_output=True, text=True)
