@@ -129,14 +129,18 @@ typedef struct {
    * (operating.supply.plant of each bearing case). */
   const struct tpjb_supply_plant_params *plant;
   /* The films' model between exact solves (transient.md T17):
-   * TPJB_TRANSIENT_FILM_EXACT (default) solves the films at every
-   * residual; TPJB_TRANSIENT_FILM_EXPANSION uses each bearing's first-order
-   * expansion F(x*, v*) + dF/dx (x - x*) + dF/dv (v - v*) about its last
-   * exact solve and solves the films again (with their derivatives) between
+   * TPJB_TRANSIENT_FILM_EXACT (the API's default) solves the films at
+   * every residual; TPJB_TRANSIENT_FILM_EXPANSION (a case's default,
+   * `transient.film_model`, with film_tol = rtol: transient.md T17 "The
+   * default") uses each bearing's first-order expansion F(x*, v*) +
+   * dF/dx (x - x*) + dF/dv (v - v*) + dF/dW (W - W*) about an exact solve
+   * (the static solution at the start, a steady orbit's centre, else the
+   * state) and solves the films again (with their derivatives) between
    * steps when the expansion's estimated error, in units of the force
    * scales (the force of a change of every coordinate by its tolerance
-   * scale), would exceed film_tol; also on a change of the speed. Not under
-   * JFO cavitation nor with a supply plant's states (exact there). film_tol <= 0 (default): 10 rtol. */
+   * scale), would exceed film_tol. Not under JFO cavitation nor with
+   * elastic pads along a ramp (exact there). film_tol <= 0 (default):
+   * 10 rtol. */
   int film_model;
   double film_tol;
   /* The pads' elastic deformation (transient.md T18), TEHD bearings:
