@@ -138,9 +138,9 @@ typedef struct {
    * state) and solves the films again (with their derivatives) between
    * steps when the expansion's estimated error, in units of the force
    * scales (the force of a change of every coordinate by its tolerance
-   * scale), would exceed film_tol. Not under JFO cavitation nor with
-   * elastic pads along a ramp (exact there). film_tol <= 0 (default):
-   * 10 rtol. */
+   * scale), would exceed film_tol. Not under JFO cavitation, with a
+   * supply plant's states or with elastic pads (exact there). film_tol
+   * <= 0 (default): 10 rtol. */
   int film_model;
   double film_tol;
   /* The pads' elastic deformation (transient.md T18), TEHD bearings:
