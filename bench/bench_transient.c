@@ -47,14 +47,30 @@
 #include "tpjb/tpjb.h"
 
 /* BENCH_FILM=expansion: the film expansion (transient.md T17), its
- * tolerance from BENCH_FILM_TOL; BENCH_COMPARE=1: one more run with the
+ * tolerance from BENCH_FILM_TOL (the API's 10 rtol without it);
+ * BENCH_FILM=default: a case's default, the expansion at film_tol = rtol
+ * (T17 "The default"), the rows named with the suffix _default;
+ * BENCH_COMPARE=1: one more run with the
  * exact films and the largest difference of the samples (every
  * coordinate over its scale, the rates over scale x rate) */
 static void film_params(tpjb_transient_params *p) {
   const char *f = getenv("BENCH_FILM");
   if (f && !strcmp(f, "expansion")) p->film_model = TPJB_TRANSIENT_FILM_EXPANSION;
+  if (f && !strcmp(f, "default")) {
+    p->film_model = TPJB_TRANSIENT_FILM_EXPANSION;
+    p->film_tol = p->rtol;
+  }
   const char *t = getenv("BENCH_FILM_TOL");
   if (t) p->film_tol = atof(t);
+}
+
+/* the row's name: with the suffix _default under BENCH_FILM=default */
+static const char *row_name(const char *name) {
+  static char buf[96];
+  const char *f = getenv("BENCH_FILM");
+  if (!f || strcmp(f, "default")) return name;
+  snprintf(buf, sizeof buf, "%s_default", name);
+  return buf;
 }
 
 typedef struct {
@@ -111,7 +127,7 @@ static int fail(tpjb_ctx *ctx) {
 
 static void report(const char *name, const char *what, int states, double w,
                    int reps, const tpjb_transient_stats *st, double te) {
-  printf("%s %g %ld %ld %d\n", name, w, st->steps, st->factorizations, 0);
+  printf("%s %g %ld %ld %d\n", row_name(name), w, st->steps, st->factorizations, 0);
   fprintf(stderr,
           "%s: %s (%d states), %g s simulated: %.3f wall s per simulated s "
           "(median of %d); %ld steps, %ld rejected, %ld nonlinear fails, %ld "
