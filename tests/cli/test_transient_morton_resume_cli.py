@@ -34,7 +34,6 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
 
 import transient_lib as lib
 from transient_lib import check
@@ -76,31 +75,8 @@ def summary(folder):
     return s
 
 
-def state_time(folder):
-    """The time of DIR/checkpoint's stepping state (None: none yet, or the
-    cold start's)."""
-    try:
-        with open(os.path.join(folder, "checkpoint")) as f:
-            for line in f:
-                if line.startswith("step "):
-                    v = line.split()
-                    return float.fromhex(v[1]) if int(v[5]) >= 0 else None
-    except (OSError, ValueError, IndexError):
-        return None
-    return None
-
-
-def stop_after_segment(argv, folder, sig, timeout=300):
-    p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    t0 = time.time()
-    while state_time(folder) is None and p.poll() is None and time.time() - t0 < timeout:
-        time.sleep(0.001)
-    tc = state_time(folder)
-    early = p.poll() is not None
-    p.send_signal(sig)
-    err = p.communicate()[1]
-    check(not early, "%s mid-way (the run had ended)" % sig)
-    return p, err, tc
+state_time = lib.thermal_state_time
+stop_after_segment = lib.stop_after_segment
 
 
 with tempfile.TemporaryDirectory() as tmp:
