@@ -35,61 +35,9 @@
 #include "test.h"
 #include "tpjb/io.h"
 #include "tpjb/tpjb.h"
+#include "verify_expansion_common.h"
 
 #define RPM (TPJB_PI / 30.0)
-#define CAP 4096
-
-typedef struct {
-  long k;
-  int n, m; /* state size; coordinates kept per sample */
-  const tpjb_transient *tr;
-  int nodes[4], n_nodes;
-  double cb; /* the journal's scale (case 5) */
-  double v[CAP][8];
-} trace;
-
-static int keep(double t, int n, const double *x, const double *v, void *u) {
-  (void)t;
-  (void)v;
-  trace *tc = u;
-  if (tc->k >= CAP) return 0;
-  if (tc->n_nodes) {
-    for (int j = 0; j < tc->n_nodes; j++) {
-      double q[4];
-      tpjb_transient_rotor_node(tc->tr, x, tc->nodes[j], q);
-      tc->v[tc->k][2 * j] = q[0];
-      tc->v[tc->k][2 * j + 1] = q[1];
-    }
-    tc->m = 2 * tc->n_nodes;
-  } else {
-    tc->v[tc->k][0] = x[0];
-    tc->v[tc->k][1] = x[1];
-    tc->m = 2;
-  }
-  tc->n = n;
-  tc->k++;
-  return 0;
-}
-
-/* largest |a - b| over the largest motion of b from its first sample */
-static double rel_diff(const trace *a, const trace *b) {
-  double d = 0.0, s = 0.0;
-  for (long k = 0; k < a->k && k < b->k; k++)
-    for (int i = 0; i < b->m; i++) {
-      d = fmax(d, fabs(a->v[k][i] - b->v[k][i]));
-      s = fmax(s, fabs(b->v[k][i] - b->v[0][i]));
-    }
-  return s > 0.0 ? d / s : INFINITY;
-}
-
-static void print_stats(const char *what, const tpjb_transient_stats *st) {
-  printf("%s: %ld steps, %ld rejected, %ld residuals, %ld jacobians; expanded "
-         "%ld, renewals %ld, checks %ld, paused %ld, error %.3g of the "
-         "tolerance\n",
-         what, st->steps, st->rejected, st->residuals, st->jacobians,
-         st->film_expanded, st->film_refreshes, st->film_checks,
-         st->film_paused, st->film_error);
-}
 
 /* a rigid journal on `name` with sets, released by dx (X and Y) off its
  * equilibrium, exact and expanded; returns the relative difference and
@@ -100,7 +48,7 @@ static double rigid(const char *name, const char *const *sets, int ns,
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing_result *res = malloc(sizeof *res);
   tpjb_bearing *b = NULL;
-  trace *tc[2] = {calloc(1, sizeof(trace)), calloc(1, sizeof(trace))};
+  ve_trace *tc[2] = {calloc(1, sizeof(ve_trace)), calloc(1, sizeof(ve_trace))};
   double out = INFINITY;
   CHECK_STATUS(tpjb_io_case_read(name, sets, ns, c, ctx), 0);
   CHECK_STATUS(tpjb_bearing_create(c, ctx, &b), 0);
@@ -124,11 +72,11 @@ static double rigid(const char *name, const char *const *sets, int ns,
     tpjb_transient_base_state(T, x0);
     x0[0] += dx;
     x0[1] += dx;
-    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, te, dt, keep, tc[e], &st[e], ctx), 0);
-    print_stats(e ? "  expansion" : "  exact", &st[e]);
+    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, te, dt, ve_keep, tc[e], &st[e], ctx), 0);
+    ve_print_stats(e ? "  expansion" : "  exact", &st[e]);
     tpjb_transient_destroy(&T);
   }
-  out = rel_diff(tc[1], tc[0]);
+  out = ve_rel_diff(tc[1], tc[0], NULL);
   *per_step = (double)st[1].film_refreshes / (double)st[1].steps;
   solves[0] = st[0].residuals + st[0].jacobians;
   solves[1] = st[1].residuals + st[1].jacobians;
@@ -167,7 +115,7 @@ static void small_orbit(tpjb_ctx *ctx) {
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing_result *res = malloc(sizeof *res);
   tpjb_bearing *b = NULL;
-  trace *tc[2] = {calloc(1, sizeof(trace)), calloc(1, sizeof(trace))};
+  ve_trace *tc[2] = {calloc(1, sizeof(ve_trace)), calloc(1, sizeof(ve_trace))};
   CHECK_STATUS(tpjb_io_case_read("florence-five-pad", sets, 2, c, ctx), 0);
   CHECK_STATUS(tpjb_bearing_create(c, ctx, &b), 0);
   CHECK_STATUS(tpjb_bearing_solve_static(b, ctx, res), 0);
@@ -192,12 +140,12 @@ static void small_orbit(tpjb_ctx *ctx) {
     tc[e]->cb = tpjb_transient_map(T)->dof[0].x_scale;
     double x0[TPJB_SYSTEM_MAX_DOFS];
     tpjb_transient_base_state(T, x0);
-    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, 12 * rev, rev / 64, keep, tc[e],
+    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, 12 * rev, rev / 64, ve_keep, tc[e],
                                     &st[e], ctx), 0);
-    print_stats(e ? "  expansion" : "  exact", &st[e]);
+    ve_print_stats(e ? "  expansion" : "  exact", &st[e]);
     tpjb_transient_destroy(&T);
   }
-  const double d = rel_diff(tc[1], tc[0]);
+  const double d = ve_rel_diff(tc[1], tc[0], NULL);
   double amp = 0.0;
   for (long k = 0; k < tc[0]->k; k++)
     amp = fmax(amp, fabs(tc[0]->v[k][0] - tc[0]->v[0][0]) / tc[0]->cb);
@@ -242,7 +190,7 @@ int main(void) {
   tpjb_rotor *r = NULL;
   CHECK_STATUS(tpjb_rotor_create(&rc->rotor, ctx, &r), 0);
   CHECK_STATUS(tpjb_rotor_set_speed(r, 8000.0 * RPM, ctx), 0);
-  trace *tc[2] = {calloc(1, sizeof(trace)), calloc(1, sizeof(trace))};
+  ve_trace *tc[2] = {calloc(1, sizeof(ve_trace)), calloc(1, sizeof(ve_trace))};
   tpjb_transient_stats st[2];
   for (int e = 0; e < 2 && r; e++) {
     tpjb_transient_params p;
@@ -259,12 +207,12 @@ int main(void) {
     double *x0 = calloc((size_t)tpjb_transient_n_state(T), sizeof *x0);
     tpjb_transient_base_state(T, x0);
     const double dt = 2 * TPJB_PI / (8000.0 * RPM) / 32;
-    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, 0.03, dt, keep, tc[e], &st[e], ctx), 0);
-    print_stats(e ? "  expansion" : "  exact", &st[e]);
+    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, 0.03, dt, ve_keep, tc[e], &st[e], ctx), 0);
+    ve_print_stats(e ? "  expansion" : "  exact", &st[e]);
     free(x0);
     tpjb_transient_destroy(&T);
   }
-  const double d2 = rel_diff(tc[1], tc[0]);
+  const double d2 = ve_rel_diff(tc[1], tc[0], NULL);
   const long e2 = st[0].residuals + st[0].jacobians, x2 = st[1].residuals + st[1].jacobians;
   printf("  difference %.3e of the motion; film solves %ld -> %ld\n", d2, e2, x2);
   CHECK(d2 < 1e-3);

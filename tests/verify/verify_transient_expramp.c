@@ -36,64 +36,12 @@
 #include "test.h"
 #include "tpjb/io.h"
 #include "tpjb/tpjb.h"
+#include "verify_expansion_common.h"
 
 #define RPM (TPJB_PI / 30.0)
-#define CAP 4096
 #define RIGID_BOUND 10.0
 #define ROTOR_BOUND 40.0
 #define W1_CB 70e-6 /* rotor-paper000-w1's bearings: C_b = 0.070 mm */
-
-typedef struct {
-  long k;
-  int m;
-  const tpjb_transient *tr;
-  int nodes[4], n_nodes;
-  double v[CAP][8];
-} trace;
-
-static int keep(double t, int n, const double *x, const double *v, void *u) {
-  (void)t;
-  (void)v;
-  (void)n;
-  trace *tc = u;
-  if (tc->k >= CAP) return 0;
-  if (tc->n_nodes) {
-    for (int j = 0; j < tc->n_nodes; j++) {
-      double q[4];
-      tpjb_transient_rotor_node(tc->tr, x, tc->nodes[j], q);
-      tc->v[tc->k][2 * j] = q[0];
-      tc->v[tc->k][2 * j + 1] = q[1];
-    }
-    tc->m = 2 * tc->n_nodes;
-  } else {
-    tc->v[tc->k][0] = x[0];
-    tc->v[tc->k][1] = x[1];
-    tc->m = 2;
-  }
-  tc->k++;
-  return 0;
-}
-
-/* largest |a - b| over the largest motion of b from its first sample */
-static double rel_diff(const trace *a, const trace *b, double *motion) {
-  double d = 0.0, s = 0.0;
-  for (long k = 0; k < a->k && k < b->k; k++)
-    for (int i = 0; i < b->m; i++) {
-      d = fmax(d, fabs(a->v[k][i] - b->v[k][i]));
-      s = fmax(s, fabs(b->v[k][i] - b->v[0][i]));
-    }
-  *motion = s;
-  return s > 0.0 ? d / s : INFINITY;
-}
-
-static void print_stats(const char *what, const tpjb_transient_stats *st) {
-  printf("%s: %ld steps, %ld rejected, %ld residuals, %ld jacobians, %ld "
-         "samples; expanded %ld, renewals %ld, checks %ld, paused %ld, error "
-         "%.3g of the tolerance\n",
-         what, st->steps, st->rejected, st->residuals, st->jacobians,
-         st->samples, st->film_expanded, st->film_refreshes, st->film_checks,
-         st->film_paused, st->film_error);
-}
 
 /* the film solves of a run other than the samples' (one exact solve each) */
 static long solves(const tpjb_transient_stats *st) {
@@ -115,7 +63,7 @@ static double rigid(double ft, tpjb_ctx *ctx) {
   tpjb_case *c = malloc(sizeof *c);
   tpjb_bearing_result *res = malloc(sizeof *res);
   tpjb_bearing *b = NULL;
-  trace *tc[2] = {calloc(1, sizeof(trace)), calloc(1, sizeof(trace))};
+  ve_trace *tc[2] = {calloc(1, sizeof(ve_trace)), calloc(1, sizeof(ve_trace))};
   CHECK_STATUS(tpjb_io_case_read("florence-five-pad", sets, 3, c, ctx), 0);
   CHECK_STATUS(tpjb_bearing_create(c, ctx, &b), 0);
   CHECK_STATUS(tpjb_bearing_solve_static(b, ctx, res), 0);
@@ -134,12 +82,12 @@ static double rigid(double ft, tpjb_ctx *ctx) {
     double x0[TPJB_SYSTEM_MAX_DOFS];
     tpjb_transient_base_state(T, x0);
     xs = tpjb_transient_map(T)->dof[0].x_scale;
-    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, 0.06, 2e-4, keep, tc[e], &st[e], ctx), 0);
-    print_stats(e ? "  expansion" : "  exact", &st[e]);
+    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, 0.06, 2e-4, ve_keep, tc[e], &st[e], ctx), 0);
+    ve_print_stats(e ? "  expansion" : "  exact", &st[e]);
     tpjb_transient_destroy(&T);
   }
   double motion = 0.0;
-  const double d = rel_diff(tc[1], tc[0], &motion);
+  const double d = ve_rel_diff(tc[1], tc[0], &motion);
   const double a = d * motion / (ft * xs);
   printf("  film_tol %.0e: journal moves %.3g m (%.3g C_b); difference %.3e of "
          "the motion, %.3g film_tol C_b; film solves %ld -> %ld\n", ft, motion,
@@ -166,7 +114,7 @@ static void rotor(tpjb_ctx *ctx) {
   tpjb_rotor *r = NULL;
   CHECK_STATUS(tpjb_rotor_create(&rc->rotor, ctx, &r), 0);
   CHECK_STATUS(tpjb_rotor_set_speed(r, 4000.0 * RPM, ctx), 0);
-  trace *tc[2] = {calloc(1, sizeof(trace)), calloc(1, sizeof(trace))};
+  ve_trace *tc[2] = {calloc(1, sizeof(ve_trace)), calloc(1, sizeof(ve_trace))};
   tpjb_transient_stats st[2];
   memset(st, 0, sizeof st);
   const double te = 0.03;
@@ -185,13 +133,13 @@ static void rotor(tpjb_ctx *ctx) {
       tc[e]->nodes[j] = tpjb_rotor_node_at(r, rc->analysis.response_at[j]);
     double *x0 = calloc((size_t)tpjb_transient_n_state(T), sizeof *x0);
     tpjb_transient_base_state(T, x0);
-    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, te, 2.5e-4, keep, tc[e], &st[e], ctx), 0);
-    print_stats(e ? "  expansion" : "  exact", &st[e]);
+    CHECK_STATUS(tpjb_transient_run(T, 0.0, x0, NULL, te, 2.5e-4, ve_keep, tc[e], &st[e], ctx), 0);
+    ve_print_stats(e ? "  expansion" : "  exact", &st[e]);
     free(x0);
     tpjb_transient_destroy(&T);
   }
   double motion = 0.0;
-  const double d = rel_diff(tc[1], tc[0], &motion);
+  const double d = ve_rel_diff(tc[1], tc[0], &motion);
   const double a = d * motion / (1e-5 * W1_CB);
   printf("  nodes move %.3g m; difference %.3e of the motion, %.3g film_tol "
          "C_b; film solves %ld -> %ld\n", motion, d, a, solves(&st[0]),
