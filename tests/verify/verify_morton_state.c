@@ -7,10 +7,11 @@
  *     saved, it steps a third time;
  *   - loop B, created on a second rotor built from the same case, restored
  *     from A's saved state: saved again, the same values bit for bit; its
- *     step from the same n = 1 state equals A's third step bit for bit
- *     (the new states, the outputs, the windows' states and counters;
- *     the film balance's round-off closure, 4e-10 W of 13.6 kW, to
- *     1e-12 of the dissipation):
+ *     step from the same n = 1 state equals A's third step (the windows'
+ *     counters, mechanical steps and flux solves exactly; the new states,
+ *     the outputs and the windows' values to 1e-9 of each quantity's
+ *     size, ROUND below; the film balance's round-off closure, 4e-10 W of
+ *     13.6 kW, to 1e-12 of the dissipation):
  *     the saved state is all a step carries, and a window does not depend
  *     on the bearing's history of windows (a segment's new rotor);
  *   - loop C, new on a third rotor (not restored), takes that step from
@@ -28,6 +29,26 @@
 #include "tpjb/analysis.h"
 
 static tpjb_ctx *ctx;
+
+/* A and B step the same state on different bearings (other addresses):
+ * OpenBLAS's kernels on some processors (AVX-512) take the arrays' heads
+ * by their alignment, so the sums of the film and energy solves differ in
+ * their last bits between the two (measured: 3e-13 of the n = 1 state,
+ * the same step and solve counts; bit for bit with the Haswell kernel).
+ * The same step from rest (loop C below) is 1.3e-5 of the n = 1 state
+ * off (its window_error 6.3e-4 against 7.8e-7), so 1e-9 of each
+ * quantity's size still tells a restored window from a new one. */
+#define ROUND 1e-9
+
+/* max |a - b| over n values within ROUND of scale (scale <= 0: of the
+ * largest |a|) */
+static int near(const double *a, const double *b, int n, double scale, const char *what) {
+  double d = 0.0, m = 0.0;
+  for (int i = 0; i < n; i++) d = fmax(d, fabs(a[i] - b[i])), m = fmax(m, fabs(a[i]));
+  const double sc = scale > 0.0 ? scale : m;
+  if (d > ROUND * sc) printf("%s: %.3e apart over %.3e\n", what, d, sc);
+  return d <= ROUND * sc;
+}
 
 typedef struct {
   tpjb_rotor *r;
@@ -84,22 +105,41 @@ int main(void) {
   CHECK(memcmp(v, v2, sizeof(double) * (size_t)n) == 0);
   CHECK(memcmp(tpjb__morton_loop_window(B.l, 0), &msA0, sizeof msA0) == 0);
   CHECK(tpjb__morton_loop_step(B.l, NULL, 1.5, 0.5, y2, yB, ctx) >= 0);
-  CHECK(memcmp(yA, yB, sizeof(double) * (size_t)ns) == 0);
+  CHECK(near(yA, yB, ns, 0.0, "the n = 1 states"));
   const tpjb__morton_loop_out *oA = tpjb__morton_loop_last(A.l), *oB = tpjb__morton_loop_last(B.l);
-  CHECK(memcmp(oA, oB, sizeof *oA) == 0);
+  CHECK(near(oA->T[0], oB->T[0], 2 * nb, 0.0, "T~") && near(oA->dT, oB->dT, nb, 0.0, "dT") &&
+        near(oA->phase, oB->phase, nb, TPJB_PI, "phase") &&
+        near(oA->bow, oB->bow, nb, 0.0, "bow") &&
+        near(oA->bow_phase, oB->bow_phase, nb, TPJB_PI, "bow phase") &&
+        near(oA->orbit[0], oB->orbit[0], 2 * nb, 0.0, "orbit"));
+  CHECK(oA->n_resp == oB->n_resp && near(oA->resp, oB->resp, oA->n_resp, 0.0, "response"));
   for (int b = 0; b < nb; b++) {
     const tpjb_journal_morton_state *a = tpjb__morton_loop_window(A.l, b),
                                     *q = tpjb__morton_loop_window(B.l, b);
     /* all but the film's closure: its round-off (4e-10 W of 13.6 kW)
      * follows the energy solver's last committed field, which the
      * windows before leave on A's bearing and not on B's */
-    CHECK(memcmp(a, q, offsetof(tpjb_journal_morton_state, film_closure)) == 0);
+    CHECK(a->windows == q->windows && a->mech_steps == q->mech_steps &&
+          a->flux_solves == q->flux_solves);
+    CHECK(near(a->Q1, q->Q1, 2, 0.0, "Q1") && near(&a->Q0, &q->Q0, 1, 0.0, "Q0") &&
+          near(&a->H, &q->H, 1, 0.0, "H") && near(a->Q1_prev, q->Q1_prev, 2, 0.0, "Q1_prev") &&
+          near(&a->window_error, &q->window_error, 1, 1.0, "window_error") &&
+          near(a->vib, q->vib, 2, 0.0, "vib") &&
+          near(&a->orbit_amplitude, &q->orbit_amplitude, 1, 0.0, "orbit") &&
+          near(a->T1, q->T1, 2, 0.0, "T1") && near(&a->dT, &q->dT, 1, 0.0, "dT") &&
+          near(&a->phase, &q->phase, 1, TPJB_PI, "phase") &&
+          near(&a->film_dissipation, &q->film_dissipation, 1, 0.0, "dissipation") &&
+          near(&a->film_heat_out, &q->film_heat_out, 1, a->film_dissipation, "heat out") &&
+          near(&a->film_heat_journal, &q->film_heat_journal, 1, a->film_dissipation,
+               "heat to the journal") &&
+          near(&a->film_heat_stored, &q->film_heat_stored, 1, a->film_dissipation,
+               "heat stored"));
     CHECK(offsetof(tpjb_journal_morton_state, film_closure) + sizeof(double) == sizeof *a);
     CHECK(a->film_closure < 1e-12 * a->film_dissipation &&
           q->film_closure < 1e-12 * q->film_dissipation);
     CHECK(a->windows == 3 && q->windows == 3);
     printf("bearing %d: dT %.9g K, window_error %.3e, %ld windows, %ld mechanical steps "
-           "(A and B the same bits)\n",
+           "(A and B within round-off)\n",
            b + 1, oA->dT[b], a->window_error, a->windows, a->mech_steps);
   }
   /* C: the same step from rest (no restored state) */
