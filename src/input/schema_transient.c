@@ -357,10 +357,18 @@ static int transient_finish(rd *r, const item *map, void *dst,
   const item *ri = tpjb__val_of(s, vals, "orbit_revolutions");
   if (ri && t->orbit_revolutions > avail) {
     size_t old = tpjb__push(r, "orbit_revolutions");
-    st = FAIL(r, ri,
-              "must be in [1, %.0f] (the whole revolutions of the duration "
-              "%g s at %g rpm), got %d",
-              avail, t->duration, w_end * RPM_PER_RAD_S, t->orbit_revolutions);
+    if (avail < 1.0) /* not one revolution in the run: no range to offer */
+      st = FAIL(r, ri,
+                "the duration %g s holds no whole revolution at %g rpm (one "
+                "takes %g s): lengthen transient.duration or leave "
+                "orbit_revolutions out (no orbit is then reported), got %d",
+                t->duration, w_end * RPM_PER_RAD_S,
+                w_end > 0.0 ? 2.0 * TPJB_PI / w_end : INFINITY, t->orbit_revolutions);
+    else
+      st = FAIL(r, ri,
+                "must be in [1, %.0f] (the whole revolutions of the duration "
+                "%g s at %g rpm), got %d",
+                avail, t->duration, w_end * RPM_PER_RAD_S, t->orbit_revolutions);
     tpjb__pop(r, old);
     return st;
   }

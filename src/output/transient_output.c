@@ -300,7 +300,10 @@ char *tpjb_io_transient_json(const tpjb_io_transient_doc *d, tpjb_ctx *ctx) {
   json_object_set_new(tr, "jacobians_reused", json_integer(d->jacobians_reused));
   json_object_set_new(tr, "factorizations", json_integer(d->factorizations));
   { /* the films between exact solves (transient.md T17) */
-    const int ex = d->t->film_model == TPJB_TRANSIENT_FILM_EXPANSION;
+    /* the model that ran: the expansion renews at least once when it is
+     * on (its start, T17); exact under JFO, with a plant's states or
+     * elastic pads whatever the key says */
+    const int ex = d->t->film_model == TPJB_TRANSIENT_FILM_EXPANSION && d->film_refreshes > 0;
     json_t *fm = json_object();
     json_object_set_new(fm, "model", json_string(ex ? "expansion" : "exact"));
     json_object_set_new(fm, "tolerance", ex ? num(d->film_tol) : json_null());
