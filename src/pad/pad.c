@@ -778,6 +778,17 @@ const double *tpjb_pad_pressure_rate_sensitivity(const tpjb_pad *P, int l) {
   return P->dpdcol + (size_t)l * P->ncell;
 }
 
+/* dw's face values into P->dkx, P->dkz (the thickness sensitivities' and
+ * the flow response's first step, before thickness_coefficients) */
+static void dw_faces(tpjb_pad *P, const double *dw) {
+  const int nx = P->nx, nz = P->nz;
+  const int periodic = tpjb_reynolds_grid_of(P->rey)->periodic_x;
+  for (int j = 0; j < nz; j++)
+    for (int i = 0; i <= nx; i++) P->dkx[i + (nx + 1) * j] = xface_of(P, dw, i, j, periodic);
+  for (int j = 0; j <= nz; j++)
+    for (int i = 0; i < nx; i++) P->dkz[i + nx * j] = zface_of(P, dw, i, j);
+}
+
 int tpjb_pad_film_sensitivity(tpjb_pad *P, const tpjb_pad_conditions *cond,
                               const double *dw, const double *dwdot,
                               double *dp, double dQ[TPJB_Q_COUNT],
@@ -786,14 +797,8 @@ int tpjb_pad_film_sensitivity(tpjb_pad *P, const tpjb_pad_conditions *cond,
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "pad: a thickness sensitivity needs a successful "
                       "evaluation under the Reynolds condition before it");
-  const int nx = P->nx, nz = P->nz;
-  const int periodic = tpjb_reynolds_grid_of(P->rey)->periodic_x;
   if (dw) { /* d(rho a2 h^3 g)/dh dw, d(rho U b h)/dh dw on the faces */
-    for (int j = 0; j < nz; j++) /* dw's face values, in place */
-      for (int i = 0; i <= nx; i++)
-        P->dkx[i + (nx + 1) * j] = xface_of(P, dw, i, j, periodic);
-    for (int j = 0; j <= nz; j++)
-      for (int i = 0; i < nx; i++) P->dkz[i + nx * j] = zface_of(P, dw, i, j);
+    dw_faces(P, dw);
     thickness_coefficients(P, cond, P->turb_on, P->dkx, P->dkz);
   }
   if (dwdot) squeeze_source(P, cond->rho, dwdot, P->ds);
@@ -870,19 +875,13 @@ int tpjb_pad_flow_response(tpjb_pad *P, const tpjb_pad_conditions *cond, int l,
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "pad: a flow response needs a successful evaluation "
                       "under the Reynolds condition before it");
-  const int nx = P->nx, nz = P->nz;
   const int thick = l >= 0 || dw;
   if (l >= 0) {
     thickness_coefficients(P, cond, P->turb_on,
                            tpjb_film_basis(P->film, TPJB_AT_XFACES, l),
                            tpjb_film_basis(P->film, TPJB_AT_ZFACES, l));
   } else if (dw) {
-    const int periodic = tpjb_reynolds_grid_of(P->rey)->periodic_x;
-    for (int j = 0; j < nz; j++)
-      for (int i = 0; i <= nx; i++)
-        P->dkx[i + (nx + 1) * j] = xface_of(P, dw, i, j, periodic);
-    for (int j = 0; j <= nz; j++)
-      for (int i = 0; i < nx; i++) P->dkz[i + nx * j] = zface_of(P, dw, i, j);
+    dw_faces(P, dw);
     thickness_coefficients(P, cond, P->turb_on, P->dkx, P->dkz);
   }
   double ml, mt, ms;
