@@ -464,11 +464,17 @@ typedef struct {
   /* format 2: a rotor case's Morton loop in time (thermal_transient.md
    * §12), the record `morton WIDTH ROWS N`: loop_width values a row for
    * the series' rows (loop_series, row-major) and n_loop values of the
-   * loop's state between steps (loop; 0 at the cold start). has_loop 1:
-   * written; the reader keeps has_loop and loop_width (the caller's) and
-   * refuses a checkpoint without the record or of another width. Both
-   * arrays malloc'd (the reader reallocates; the owner frees). */
-  int has_loop, loop_width;
+   * loop's state between steps (loop; 0 at the cold start). A bearing
+   * case's rotating journal (§9 "Segments and resume") writes the same
+   * record of width 0 (its series are the series' own columns), loop its
+   * window's state (tpjb_journal_morton_save). has_loop 1: written; the
+   * reader keeps has_loop, loop_width and loop_optional (the caller's)
+   * and refuses a checkpoint of another width, and one without the
+   * record unless loop_optional (a bearing case's checkpoint written
+   * before the record: has_loop 0 on return, n_loop 0). Both arrays
+   * malloc'd (the reader reallocates; the owner frees; loop_series may
+   * stay NULL at width 0). */
+  int has_loop, loop_width, loop_optional;
   long n_loop;
   double *loop, *loop_series;
 } tpjb_io_transient_thermal_checkpoint;

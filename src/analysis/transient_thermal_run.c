@@ -7,8 +7,12 @@
  * segments"): each segment starts a new bearing from the stepping state
  * of the last, which DIR/checkpoint holds with the series so far
  * (transient.h5 rewritten with it), so that --resume takes the same
- * steps; DIR/transient.h5 written whole at the end, the summary's
- * thermal part and final state. */
+ * steps; with the rotating journal each segment's first window starts
+ * from the last window's state (its warm start, the film's fields and
+ * counters: tpjb_journal_morton_save/_restore), which the checkpoint's
+ * morton record holds (§9 "Segments and resume"). DIR/transient.h5
+ * written whole at the end, the summary's thermal part and final
+ * state. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -42,7 +46,7 @@ struct tpjb_analysis_transient_thermal {
   int seg_end;                        /* the last run ended a segment */
   long ck_rows;                       /* rows at the last checkpoint */
   double ck_t;                        /* s, its time */
-  long windows, mech_steps;           /* the rotating journal's, past segments */
+  long windows, mech_steps;           /* the rotating journal's so far */
   /* the oil tank (transient.thermal.sump, §13) */
   tpjb_sump_params sump;
   tpjb_io_transient_sump_series ss;
@@ -67,6 +71,8 @@ void tpjb_analysis_transient_thermal_destroy(tpjb_analysis_transient_thermal **a
   tpjb_io_transient_sump_series_free(&(*ap)->ss);
   tpjb_thermal_transient_state_free(&(*ap)->cur);
   free((*ap)->ck.y);
+  free((*ap)->ck.loop);
+  free((*ap)->ck.loop_series);
   free(*ap);
   *ap = NULL;
 }
@@ -106,6 +112,7 @@ static int on_step(const tpjb_thermal_transient_sample *smp, void *user) {
     a->ck.n_hist = -1;
     a->ck.ny = 0;
     a->ck.t = 0.0;
+    a->ck.n_loop = 0; /* the rotating journal's record: no window yet */
     if ((a->status = tpjb_io_transient_thermal_checkpoint_write(a->rq.dir, &a->ck, s,
                                                                 a->ctx)) < 0)
       return 1;
@@ -133,6 +140,18 @@ static void case_hash(const tpjb_case *c, const tpjb_io_transient *t, char out[1
   snprintf(out, 17, "%016llx", h);
 }
 
+/* The window state a->ck.loop on the journal a->jm, the whole of it. */
+static int window_restore(tpjb_analysis_transient_thermal *a, tpjb_ctx *ctx) {
+  const long got = tpjb_journal_morton_restore(a->jm, a->ck.loop, a->ck.n_loop, ctx);
+  if (got < 0) return (int)got;
+  if (got != a->ck.n_loop)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "rotating journal: a saved state of %ld values, %ld of them its "
+                      "window's",
+                      a->ck.n_loop, got);
+  return TPJB_SUCCESS;
+}
+
 /* A segment's bearing (and rotating journal) at the speed of time t0. */
 static int build(tpjb_analysis_transient_thermal *a, double t0,
                  tpjb_thermal_transient_params *p, tpjb_ctx *ctx) {
@@ -150,10 +169,25 @@ static int build(tpjb_analysis_transient_thermal *a, double t0,
     if (th->rotating.cells > 0) mp.cells = th->rotating.cells;
     tpjb__rotating_film_params(&th->rotating, &mp);
     if ((st = tpjb_journal_morton_create(a->b, &mp, ctx, &a->jm)) < 0) return st;
+    /* the last segment's window state (in memory, or the checkpoint's):
+     * the segment's first window goes on from it (§9 "Segments and
+     * resume"); none at the cold start or from an older checkpoint */
+    if (a->ck.n_loop > 0 && (st = window_restore(a, ctx)) < 0) return st;
     p->n_extra = tpjb_journal_morton_n_state(a->jm);
     p->extra_step = tpjb_journal_morton_step;
     p->extra_user = a->jm;
   }
+  return TPJB_SUCCESS;
+}
+
+/* The rotating journal's window state at a segment's end into
+ * a->ck.loop (the checkpoint's morton record, the next segment's start). */
+static int window_save(tpjb_analysis_transient_thermal *a, tpjb_ctx *ctx) {
+  const long n = tpjb_journal_morton_save(a->jm, NULL, 0);
+  double *q = realloc(a->ck.loop, sizeof(double) * ((size_t)n + 1));
+  if (!q) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "thermal transient: out of memory");
+  a->ck.loop = q;
+  a->ck.n_loop = tpjb_journal_morton_save(a->jm, q, n);
   return TPJB_SUCCESS;
 }
 
@@ -212,6 +246,10 @@ static int resume(tpjb_analysis_transient_thermal *a, int *have_state, tpjb_ctx 
   char hash[17];
   memcpy(hash, a->ck.case_hash, sizeof hash); /* this run's */
   tpjb_io_transient_thermal_checkpoint *k = &a->ck;
+  /* the rotating journal's record (width 0: its series are the series'
+   * columns); a checkpoint from before it is read without it */
+  k->has_loop = k->loop_optional = a->jm != NULL;
+  k->loop_width = 0;
   int st = tpjb_io_transient_thermal_checkpoint_read(a->rq.dir, k, &a->s, ctx);
   if (st < 0) return st;
   if (strcmp(k->case_hash, hash))
@@ -224,10 +262,26 @@ static int resume(tpjb_analysis_transient_thermal *a, int *have_state, tpjb_ctx 
   if (k->n_hist < 0) { /* the cold start: from the beginning */
     a->s.n = 0;
     a->ss.n = 0;
+    k->n_loop = 0;
     *have_state = 0;
     return TPJB_SUCCESS;
   }
   if ((st = state_copy(a, 0, ctx)) < 0) return st;
+  if (a->jm && k->has_loop && !(k->n_loop > 0))
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s/checkpoint: a stepping state without the rotating journal's "
+                      "window state (an empty morton record): run it without --resume",
+                      a->rq.dir);
+  /* the window state checked against this case's journal (the segment's
+   * journal restores it again) */
+  if (a->jm && k->n_loop > 0 && window_restore(a, ctx) < 0) {
+    char why[256];
+    snprintf(why, sizeof why, "%s", tpjb_ctx_message(ctx));
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "%s/checkpoint: the rotating journal's window state does not fit "
+                      "this case (%s): run it without --resume",
+                      a->rq.dir, why);
+  }
   *have_state = 1;
   return TPJB_SUCCESS;
 }
@@ -278,6 +332,8 @@ int tpjb_analysis_transient_thermal_run(const tpjb_case *c, const tpjb_io_transi
   if (th->rotating.on) a->s.rotating = a->th.rotating = 1;
   int have_state = 0;
   if (rq->resume && (st = resume(a, &have_state, ctx)) < 0) return st;
+  a->ck.has_loop = a->jm != NULL; /* its record in every checkpoint of this run */
+  a->ck.loop_width = 0;
   double t0 = have_state ? a->cur.t : 0.0;
   if (t0 > 0.0) { /* the segment's bearing as the uninterrupted run built it */
     tpjb_journal_morton_destroy(&a->jm);
@@ -288,17 +344,21 @@ int tpjb_analysis_transient_thermal_run(const tpjb_case *c, const tpjb_io_transi
   memset(&ts, 0, sizeof ts);
   for (;;) { /* the segments */
     if (!a->b && (st = build(a, t0, &p, ctx)) < 0) break;
+    /* the counts of the windows before the journal's own (restored) ones */
+    const tpjb_journal_morton_state *ms = tpjb_journal_morton_last(a->jm);
+    const long w0 = ms ? a->windows - ms->windows : 0;
+    const long m0 = ms ? a->mech_steps - ms->mech_steps : 0;
     p.start = have_state ? &a->cur : NULL;
     p.end = &a->cur;
     a->seg_end = 0;
     st = tpjb_thermal_transient_run(a->b, &p, on_step, a, &ts, ctx);
-    if (a->jm) {
-      const tpjb_journal_morton_state *ms = tpjb_journal_morton_last(a->jm);
-      a->windows += ms->windows;
-      a->mech_steps += ms->mech_steps;
+    if (ms) {
+      a->windows = w0 + ms->windows;
+      a->mech_steps = m0 + ms->mech_steps;
     }
     if (st < 0 || a->status < 0 || !a->seg_end) break;
     have_state = 1;
+    if (a->jm && (st = window_save(a, ctx)) < 0) break;
     if (rq->dir && (st = checkpoint(a, ctx)) < 0) break;
     t0 = a->cur.t;
     a->t_next = t0 + a->interval;
@@ -309,6 +369,19 @@ int tpjb_analysis_transient_thermal_run(const tpjb_case *c, const tpjb_io_transi
                       a->s.time[a->s.n - 1] < t->duration * (1.0 - 1e-12);
   a->th.windows = a->windows;
   a->th.mech_steps = a->mech_steps;
+  if (stopped && rq->dir && a->jm && a->ck_rows > 1 && a->ck.n_loop > 0) {
+    /* the files stay at the checkpoint: the journal's end values its
+     * state's there (the last window's), as the rows' */
+    int sr = window_restore(a, ctx);
+    if (sr < 0 && st >= 0) st = sr;
+    const tpjb_journal_morton_state *ms = tpjb_journal_morton_last(a->jm);
+    a->th.journal_dT = ms->dT;
+    a->th.journal_phase = ms->phase;
+    a->th.window_error = ms->window_error;
+    a->th.orbit_amplitude = ms->orbit_amplitude;
+    a->th.windows = a->ck.windows;
+    a->th.mech_steps = a->ck.mech_steps;
+  }
   if (a->jm && a->b && st >= 0 && !stopped &&
       tpjb_journal_morton_last(a->jm)->windows > 0) /* the frequency-domain
                                                         estimate at the end (§9) */

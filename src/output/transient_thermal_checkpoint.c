@@ -54,8 +54,8 @@ int tpjb_io_transient_thermal_checkpoint_write(
   size_t size = 0;
   FILE *f = open_memstream(&text, &size);
   if (!f) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "thermal checkpoint: out of memory");
-  if (k->has_loop && (k->loop_width < 1 || k->n_loop < 0 || (k->n_loop > 0 && !k->loop) ||
-                      !k->loop_series)) {
+  if (k->has_loop && (k->loop_width < 0 || k->n_loop < 0 || (k->n_loop > 0 && !k->loop) ||
+                      (k->loop_width > 0 && !k->loop_series))) {
     fclose(f);
     free(text);
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "thermal checkpoint: invalid Morton loop state");
@@ -90,7 +90,8 @@ int tpjb_io_transient_thermal_checkpoint_write(
   }
   if (k->has_loop) { /* the Morton loop's series and state (format 2) */
     fprintf(f, "morton %d %ld %ld\n", k->loop_width, s->n, k->n_loop);
-    put(f, k->loop_series, (size_t)s->n * (size_t)k->loop_width);
+    if (k->loop_width > 0) put(f, k->loop_series, (size_t)s->n * (size_t)k->loop_width);
+    else fputc('\n', f); /* a bearing case's: no series of its own */
     put(f, k->loop, (size_t)k->n_loop);
   }
   fprintf(f, "end\n");
@@ -118,10 +119,10 @@ int tpjb_io_transient_thermal_checkpoint_read(const char *dir,
   char path[1200], line[128];
   snprintf(path, sizeof path, "%s/checkpoint", dir);
   double *y = k->y, *lp = k->loop, *ls = k->loop_series;
-  const int want_loop = k->has_loop, width = k->loop_width;
+  const int want_loop = k->has_loop, width = k->loop_width, optional = k->loop_optional;
   memset(k, 0, sizeof *k);
   k->y = y, k->loop = lp, k->loop_series = ls;
-  k->has_loop = want_loop, k->loop_width = width;
+  k->has_loop = want_loop, k->loop_width = width, k->loop_optional = optional;
   FILE *f = fopen(path, "r");
   if (!f)
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: no checkpoint to resume from", path);
@@ -235,6 +236,8 @@ int tpjb_io_transient_thermal_checkpoint_read(const char *dir,
       k->n_loop = nl;
     }
     if (!bad && !st) bad = fscanf(f, " %7s", line) != 1;
+  } else if (!bad && !st && want_loop && optional) {
+    k->has_loop = 0; /* a bearing case's from before the record: windows from rest */
   } else if (!bad && !st && want_loop) {
     no_loop = 1; /* a run without the loop's record: its state is not there */
   }

@@ -70,6 +70,10 @@ if(HDF5_FOUND)
   # the rotor case's Morton loop in time: segments, checkpoint and --resume
   tpjb_cli_test(cli_transient_morton_resume test_transient_morton_resume_cli.py LABELS verify
                 TIMEOUT 900 ARGS ${h5})
+  # a bearing case's rotating journal in segments: each segment's first window
+  # from the last one's state (the checkpoint's morton record), --resume
+  tpjb_cli_test(cli_transient_morton_bearing_resume test_transient_morton_bearing_resume_cli.py
+                LABELS verify TIMEOUT 600 ARGS ${h5})
   # the rotating journal along a speed profile: a constant profile bit for
   # bit, 6000 -> 8000 rpm held against the frequency domain and 8000 rpm
   tpjb_cli_test(cli_transient_morton_profile test_transient_morton_profile_cli.py

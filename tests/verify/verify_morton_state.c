@@ -18,7 +18,19 @@
  *     rest: it differs (its window_error is the first window's, the
  *     counters start again), so the comparison above can fail;
  *   - a truncated state, one with a value too many and another loop's
- *     (other response nodes) refused (TPJB_ERR_INPUT). */
+ *     (other response nodes) refused (TPJB_ERR_INPUT).
+ * A bearing case's rotating journal (thermal_transient.md §9 "Segments
+ * and resume": each segment a new bearing and journal restored from the
+ * last window's state), florence-five-pad at THD on a coarse mesh
+ * (20 x 6 x 6, 4 phases, 3 revolutions), 8000 rpm, 2e-4 kg m, each
+ * bearing at its static THD solution:
+ *   - journal A steps twice (0.5 s each) and is saved, then steps again;
+ *   - journal B on a second bearing, restored: saved again bit for bit,
+ *     the same state; its step equals A's third (counters exactly, the
+ *     n = 1 state and the window's values within ROUND of their size);
+ *   - journal C, new on a third bearing: its step from rest differs;
+ *   - a truncated state, and the states of another case (other cells:
+ *     refused by the restore; another mesh: by the next step) refused. */
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -66,8 +78,128 @@ static int make(side *s, const tpjb_io_rotor_case *rc, const tpjb_io_transient *
   return st;
 }
 
+/* A bearing case's window state (the segments of tpjb transient on a
+ * bearing case): the sets of the case, the journal on a new bearing at
+ * its static solution. */
+static const char *const bearing_sets[] = {
+    "model.level=thd", "mesh.circumferential=20", "mesh.axial=6", "mesh.film=6",
+    "transient={duration: 10 s, thermal: {rotating_journal: {unbalance: 2e-4, phases: 4, "
+    "window_revolutions: 3}}}"};
+
+static int journal_on(const char *const *sets, int n_sets, int cells, tpjb_bearing **b,
+                      tpjb_journal_morton **m) {
+  tpjb_case *c = calloc(1, sizeof *c);
+  tpjb_io_transient *t = calloc(1, sizeof *t);
+  tpjb_bearing_result *res = calloc(1, sizeof *res);
+  int st = c && t && res ? tpjb_io_case_read_transient("florence-five-pad", sets, n_sets, c,
+                                                       t, ctx)
+                         : TPJB_ERR_NOMEM;
+  if (st >= 0) st = tpjb_bearing_create(c, ctx, b);
+  if (st >= 0) st = tpjb_bearing_solve_static(*b, ctx, res);
+  tpjb_journal_morton_params mp;
+  tpjb_journal_morton_params_default(&mp);
+  if (st >= 0) {
+    const tpjb_io_transient_rotating *r = &t->thermal.rotating;
+    mp.tp.journal_unbalance = r->unbalance;
+    mp.revolutions = r->revolutions;
+    mp.phases = r->phases;
+    if (cells > 0) mp.cells = cells;
+    st = tpjb_journal_morton_create(*b, &mp, ctx, m);
+  }
+  if (st < 0) fprintf(stderr, "bearing setup: %s\n", tpjb_ctx_message(ctx));
+  free(c);
+  free(t);
+  free(res);
+  return st;
+}
+
+static void bearing_case(void) {
+  const int ns_sets = (int)(sizeof bearing_sets / sizeof bearing_sets[0]);
+  tpjb_bearing *bA = NULL, *bB = NULL, *bC = NULL, *bD = NULL;
+  tpjb_journal_morton *A = NULL, *B = NULL, *C = NULL, *D = NULL;
+  CHECK(journal_on(bearing_sets, ns_sets, 0, &bA, &A) >= 0);
+  if (!A) return;
+  const int ns = tpjb_journal_morton_n_state(A);
+  CHECK(ns == 2 * 40);
+  double *y = calloc(5 * (size_t)ns, sizeof(double));
+  double *y1 = y, *y2 = y + ns, *yA = y + 2 * ns, *yB = y + 3 * ns, *yC = y + 4 * ns;
+  CHECK(tpjb_journal_morton_step(A, bA, 0.5, 0.5, NULL, y1, ctx) >= 0);
+  CHECK(tpjb_journal_morton_step(A, bA, 1.0, 0.5, y1, y2, ctx) >= 0);
+  const long n = tpjb_journal_morton_save(A, NULL, 0);
+  double *v = malloc(sizeof(double) * (size_t)(2 * n + 1)), *v2 = v + n;
+  CHECK(n > 1000 && tpjb_journal_morton_save(A, v, n) == n);
+  const tpjb_journal_morton_state msA0 = *tpjb_journal_morton_last(A);
+  CHECK(msA0.windows == 2);
+  CHECK(tpjb_journal_morton_step(A, bA, 1.5, 0.5, y2, yA, ctx) >= 0);
+  /* B: a new bearing and journal from A's state after two steps */
+  CHECK(journal_on(bearing_sets, ns_sets, 0, &bB, &B) >= 0);
+  CHECK(B && tpjb_journal_morton_restore(B, v, n, ctx) == n);
+  CHECK(B && tpjb_journal_morton_save(B, v2, n) == n &&
+        memcmp(v, v2, sizeof(double) * (size_t)n) == 0);
+  CHECK(B && memcmp(tpjb_journal_morton_last(B), &msA0, sizeof msA0) == 0);
+  CHECK(B && tpjb_journal_morton_step(B, bB, 1.5, 0.5, y2, yB, ctx) >= 0);
+  const tpjb_journal_morton_state *a = tpjb_journal_morton_last(A),
+                                  *q = B ? tpjb_journal_morton_last(B) : a;
+  CHECK(near(yA, yB, ns, 0.0, "bearing: the n = 1 state"));
+  CHECK(a->windows == 3 && q->windows == 3 && a->mech_steps == q->mech_steps &&
+        a->flux_solves == q->flux_solves);
+  CHECK(near(a->Q1, q->Q1, 2, 0.0, "bearing: Q1") && near(&a->Q0, &q->Q0, 1, 0.0, "Q0") &&
+        near(&a->H, &q->H, 1, 0.0, "H") && near(a->Q1_prev, q->Q1_prev, 2, 0.0, "Q1_prev") &&
+        near(&a->window_error, &q->window_error, 1, 1.0, "window_error") &&
+        near(a->vib, q->vib, 2, 0.0, "vib") && near(a->T1, q->T1, 2, 0.0, "T1") &&
+        near(&a->dT, &q->dT, 1, 0.0, "dT") && near(&a->phase, &q->phase, 1, TPJB_PI, "phase") &&
+        near(&a->film_heat_stored, &q->film_heat_stored, 1, a->film_dissipation, "stored"));
+  double dab = 0.0, yab = 0.0;
+  for (int i = 0; i < ns; i++) dab = fmax(dab, fabs(yA[i] - yB[i])), yab = fmax(yab, fabs(yA[i]));
+  printf("bearing case: dT %.9g K, phase %.6f deg, window_error %.3e, %ld windows, %ld "
+         "mechanical steps; A and B %.1e of the n = 1 state apart\n",
+         a->dT, a->phase * 180.0 / TPJB_PI, a->window_error, a->windows, a->mech_steps,
+         dab / yab);
+  /* C: the same step from rest on a new bearing */
+  CHECK(journal_on(bearing_sets, ns_sets, 0, &bC, &C) >= 0);
+  CHECK(C && tpjb_journal_morton_step(C, bC, 1.5, 0.5, y2, yC, ctx) >= 0);
+  if (C) {
+    double dmax = 0.0, ymax = 0.0;
+    for (int i = 0; i < ns; i++)
+      dmax = fmax(dmax, fabs(yC[i] - yA[i])), ymax = fmax(ymax, fabs(yA[i]));
+    const tpjb_journal_morton_state *c = tpjb_journal_morton_last(C);
+    printf("bearing case from rest: the n = 1 state %.2e of its size apart, dT %.2e, "
+           "window_error %.3e against %.3e, %ld window\n",
+           dmax / ymax, fabs(c->dT / a->dT - 1.0), c->window_error, a->window_error,
+           c->windows);
+    CHECK(dmax > 1e3 * ROUND * ymax);
+    CHECK(c->window_error > 5.0 * a->window_error && c->windows == 1);
+  }
+  /* refusals: truncated; another case's (other cells, another mesh) */
+  tpjb_journal_morton_destroy(&C);
+  tpjb_bearing_destroy(&bC);
+  CHECK(journal_on(bearing_sets, ns_sets, 0, &bC, &C) >= 0);
+  CHECK(C && tpjb_journal_morton_restore(C, v, n - 1, ctx) == TPJB_ERR_INPUT);
+  CHECK(journal_on(bearing_sets, ns_sets, 20, &bD, &D) >= 0);
+  CHECK(D && tpjb_journal_morton_restore(D, v, n, ctx) == TPJB_ERR_INPUT);
+  tpjb_journal_morton_destroy(&D);
+  tpjb_bearing_destroy(&bD);
+  const char *other[5];
+  memcpy(other, bearing_sets, sizeof other);
+  other[1] = "mesh.circumferential=24";
+  CHECK(journal_on(other, ns_sets, 0, &bD, &D) >= 0);
+  CHECK(D && tpjb_journal_morton_restore(D, v, n, ctx) == n);
+  CHECK(D && tpjb_journal_morton_step(D, bD, 1.5, 0.5, y2, yC, ctx) == TPJB_ERR_INPUT &&
+        strstr(tpjb_ctx_message(ctx), "another case's state"));
+  printf("another mesh's state: %s\n", tpjb_ctx_message(ctx));
+  tpjb_journal_morton *all[4] = {A, B, C, D};
+  tpjb_bearing *bs[4] = {bA, bB, bC, bD};
+  for (int k = 0; k < 4; k++) {
+    tpjb_journal_morton_destroy(&all[k]);
+    tpjb_bearing_destroy(&bs[k]);
+  }
+  free(v);
+  free(y);
+}
+
 int main(void) {
   tpjb_ctx_create(NULL, &ctx);
+  bearing_case();
   const char *sets[1] = {"transient={duration: 10 s, speed: 8000 rpm, thermal: "
                          "{rotating_journal: {}}}"};
   tpjb_io_rotor_case *rc = calloc(1, sizeof *rc);
