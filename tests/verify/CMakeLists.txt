@@ -68,7 +68,8 @@ tpjb_test(verify_morton_loop SOURCES verify_morton_loop.c LABELS verify DEPS tpj
 tpjb_test(verify_morton_time SOURCES verify_morton_time.c LABELS verify slow DEPS tpjb)
 set_tests_properties(verify_morton_time PROPERTIES TIMEOUT 1500)
 # the loop's state between steps (segments, --resume): saved, restored on a
-# new rotor, the next step bit for bit; from rest it differs
+# new rotor, the next step bit for bit; from rest it differs; the same for a
+# bearing case's rotating journal on a new bearing
 tpjb_test(verify_morton_state SOURCES verify_morton_state.c LABELS verify DEPS tpjb)
 tpjb_test(verify_transient_plant SOURCES verify_transient_plant.c LABELS verify DEPS tpjb_transient tpjb_input tpjb_sundials)
 # the expansion's blend in time (T17b): the smooth step and the chain's weights

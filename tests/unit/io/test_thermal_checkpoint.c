@@ -140,6 +140,14 @@ int main(void) {
     CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_ERR_INPUT);
     CHECK(strstr(tpjb_ctx_message(ctx), "no state of the Morton loop") != NULL);
     CHECK(r.n == 0);
+    /* a bearing case's reader (loop_optional): the same file read, as one
+     * without the record (has_loop 0 on return, no state) */
+    m.has_loop = m.loop_optional = 1;
+    m.loop_width = 0;
+    CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_SUCCESS);
+    CHECK(m.has_loop == 0 && m.loop_optional == 1 && m.n_loop == 0 && r.n == rows &&
+          m.t == k.t);
+    m.loop_optional = 0;
     /* the format's version: 1 read (no record), a later one refused */
     char pth[256];
     snprintf(pth, sizeof pth, "%s/checkpoint", dir);
@@ -163,6 +171,25 @@ int main(void) {
     }
     CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_ERR_INPUT);
     CHECK(strstr(tpjb_ctx_message(ctx), "format 3") != NULL);
+    /* a bearing case's record: width 0 (no series of its own), the state
+     * bit for bit; read by a reader of another width, refused */
+    {
+      tpjb_io_transient_thermal_checkpoint b0 = k;
+      b0.has_loop = 1;
+      b0.loop_width = 0;
+      b0.loop_series = NULL;
+      CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_write(dir, &b0, &s, ctx), TPJB_SUCCESS);
+      m.has_loop = m.loop_optional = 1;
+      m.loop_width = 0;
+      CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_SUCCESS);
+      CHECK(m.has_loop == 1 && m.n_loop == NL && r.n == rows &&
+            memcmp(m.loop, k.loop, sizeof(double) * NL) == 0);
+      m.loop_optional = 0;
+      m.loop_width = W;
+      CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_read(dir, &m, &r, ctx), TPJB_ERR_INPUT);
+      b0.loop_width = -1;
+      CHECK_STATUS(tpjb_io_transient_thermal_checkpoint_write(dir, &b0, &s, ctx), TPJB_ERR_INPUT);
+    }
     free(k.loop);
     free(k.loop_series);
     k.loop = k.loop_series = NULL;
