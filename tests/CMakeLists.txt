@@ -1,4 +1,14 @@
-# Tests: ctest labels unit / verify / regress / fail / slow (docs/dev/code.md rule 14).
+# Tests: ctest labels unit / verify / regress / fail / slow / long (docs/dev/code.md rule 14).
+# slow and long run in the release stage of scripts/test only, not under the
+# sanitizers. long marks numerical runs of minutes under ASan whose code the
+# shorter tests take there too: verify_morton_loop (the loop's steps:
+# verify_morton_state, cli_transient_morton_resume), cli_transient_pads (the
+# elastic pads: verify_transient_pad_elastic, _dynamic, _pad_plant),
+# cli_transient_thermal_rotor (the rotor's thermal run with its plots:
+# cli_transient_thermal_rotor_profile, cli_transient_morton_resume),
+# cli_transient_thermal_run (a bearing's segments and --resume:
+# cli_transient_thermal, cli_transient_morton_bearing_resume,
+# test_thermal_checkpoint).
 # tpjb_test(NAME SOURCES a.c b.c LABELS unit [ARGS ...])
 function(tpjb_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LABELS;ARGS;DEPS" ${ARGN})

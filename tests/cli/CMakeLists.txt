@@ -45,19 +45,19 @@ if(HDF5_FOUND)
   tpjb_cli_test(cli_transient_plant test_transient_plant_cli.py LABELS verify TIMEOUT 600
                 ARGS ${h5} IN_TESTS_DIR)
   # transient.pad_elasticity: the TEHD pads' deformation (transient.md T18)
-  tpjb_cli_test(cli_transient_pads test_transient_pads_cli.py LABELS verify TIMEOUT 600
+  tpjb_cli_test(cli_transient_pads test_transient_pads_cli.py LABELS verify long TIMEOUT 600
                 ARGS ${h5} IN_TESTS_DIR)
   # transient.thermal: a THD bearing from cold to its static solution
   tpjb_cli_test(cli_transient_thermal test_transient_thermal_cli.py LABELS verify TIMEOUT 600
                 ARGS ${h5})
   # transient.thermal on a rotor case: rotor-paper000-w1-tehd, 3 s
-  tpjb_cli_test(cli_transient_thermal_rotor test_transient_thermal_rotor_cli.py LABELS verify
+  tpjb_cli_test(cli_transient_thermal_rotor test_transient_thermal_rotor_cli.py LABELS verify long
                 TIMEOUT 600 ARGS ${h5})
   # transient.thermal on a rotor case: a speed profile, segments, --resume, --plots
   tpjb_cli_test(cli_transient_thermal_rotor_profile test_transient_thermal_rotor_profile_cli.py
                 LABELS verify TIMEOUT 900 ARGS ${h5} IN_TESTS_DIR)
   # transient.thermal: speed profiles, segments, checkpoint and --resume
-  tpjb_cli_test(cli_transient_thermal_run test_transient_thermal_run_cli.py LABELS verify
+  tpjb_cli_test(cli_transient_thermal_run test_transient_thermal_run_cli.py LABELS verify long
                 TIMEOUT 900 ARGS ${h5} IN_TESTS_DIR)
   tpjb_cli_test(cli_transient_thermal_tehd_profile test_transient_thermal_run_cli.py
                 LABELS verify slow TIMEOUT 900 ARGS ${h5} tehd-profile IN_TESTS_DIR)

@@ -61,7 +61,7 @@ tpjb_test(verify_starvation SOURCES verify_starvation.c LABELS verify)
 # the rotating journal (Morton): no unbalance = the lumped journal; the
 # transient's journal dT and phase against the frequency-domain estimate
 tpjb_test(verify_morton SOURCES verify_morton.c LABELS verify slow DEPS tpjb tpjb_lapacke)
-tpjb_test(verify_morton_loop SOURCES verify_morton_loop.c LABELS verify DEPS tpjb)
+tpjb_test(verify_morton_loop SOURCES verify_morton_loop.c LABELS verify long DEPS tpjb)
 # the Morton loop closed in time on a rotor case (morton.md M10-M12): feedback
 # off against M5 on the unbalance orbit, |lambda| 0.5 against M8, an unstable
 # speed against M9's single-mode rate; the verdict's fit
