@@ -55,6 +55,7 @@ int cli_case_open(const cli_args *o, tpjb_case *c, tpjb_io_output *oo,
   const char *const *sets = o->sets;
   int st = oo ? tpjb_io_case_read_output(source, sets, o->n_sets, c, oo, ctx)
               : tpjb_io_case_read(source, sets, o->n_sets, c, ctx);
+  if (st >= 0) st = tpjb_analysis_need_bearing(source, c, ctx);
   if (st < 0) { /* the message names file, line, key */
     fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
     return cli_exit_code(st);

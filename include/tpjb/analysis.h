@@ -37,8 +37,15 @@ typedef struct {
   const char *const *sets; /* "key.path=value" overrides */
   int n_sets;
 } tpjb_analysis_in;
-/* Read and check the case (tpjb_io_case_read or tpjb_io_case_parse). */
+/* Read and check the case (tpjb_io_case_read or tpjb_io_case_parse) for
+ * a command that solves a bearing: a rotor case without any tpjb bearing
+ * (no bearing section, its supports coefficients, tables or rigid) is
+ * refused (tpjb_analysis_need_bearing). */
 int tpjb_analysis_read_case(const tpjb_analysis_in *in, tpjb_case *c, tpjb_ctx *ctx);
+/* TPJB_ERR_INPUT, "SOURCE:1:1: ... run it with tpjb rotor", when the case
+ * read from source holds no bearing (a rotor case whose supports are not
+ * tpjb bearing cases: c->bearing.n_pads == 0); else TPJB_SUCCESS. */
+int tpjb_analysis_need_bearing(const char *source, const tpjb_case *c, tpjb_ctx *ctx);
 
 /* ---- tpjb run (documents.c, pipeline.c) ---------------------------------- */
 

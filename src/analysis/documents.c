@@ -160,13 +160,26 @@ int tpjb_analysis_exit_code(int status) {
   }
 }
 
+int tpjb_analysis_need_bearing(const char *source, const tpjb_case *c, tpjb_ctx *ctx) {
+  if (c->bearing.n_pads > 0) return TPJB_SUCCESS;
+  /* the reader gives a rotor case without a bearing section its first
+   * tpjb bearing case; with none the case has nothing for the bearing
+   * commands (the bearing's own check would name a journal radius of 0) */
+  return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                    "%s:1:1: a rotor case without a tpjb bearing (no bearing "
+                    "section, and its supports are constant coefficients, "
+                    "coefficient tables or rigid): no bearing to solve; run it "
+                    "with tpjb rotor",
+                    source ? source : TPJB_IO_DEFAULT_CASE);
+}
+
 int tpjb_analysis_read_case(const tpjb_analysis_in *in, tpjb_case *c, tpjb_ctx *ctx) {
-  if (in->text)
-    return tpjb_io_case_parse(in->text, strlen(in->text),
-                              in->source ? in->source : "<case text>", in->sets,
-                              in->n_sets, c, ctx);
-  return tpjb_io_case_read(in->source ? in->source : TPJB_IO_DEFAULT_CASE, in->sets,
-                           in->n_sets, c, ctx);
+  const char *name = in->text ? (in->source ? in->source : "<case text>")
+                              : (in->source ? in->source : TPJB_IO_DEFAULT_CASE);
+  int st = in->text ? tpjb_io_case_parse(in->text, strlen(in->text), name, in->sets,
+                                         in->n_sets, c, ctx)
+                    : tpjb_io_case_read(name, in->sets, in->n_sets, c, ctx);
+  return st < 0 ? st : tpjb_analysis_need_bearing(name, c, ctx);
 }
 
 int tpjb_analysis_run(const tpjb_case *c, tpjb_bearing *b, tpjb_bearing_result *res,

@@ -38,11 +38,11 @@ int tpjb__read_file(const char *path, char **text, size_t *len, tpjb_ctx *ctx) {
     memcpy(s + n, chunk, got);
     n += got;
   }
-  int err = ferror(f);
+  int err = ferror(f) ? (errno ? errno : EIO) : 0; /* before fclose */
   fclose(f);
-  if (err) {
+  if (err) { /* e.g. a folder: "Is a directory", as tpjb check says */
     free(s);
-    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot read", path);
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT, "%s: cannot read: %s", path, strerror(err));
   }
   if (nomem) {
     free(s);

@@ -300,9 +300,11 @@ void tpjb_io_summary_print(FILE *out, const tpjb_case *c,
                            const tpjb_bearing_result *r) {
   int tilting = c->bearing.type == TPJB_BEARING_TILTING_PAD;
   fprintf(out, "%s\n", c->name);
-  fprintf(out, "  model %s, %s bearing, %d pads, %.4g Hz (%.0f rpm), %s\n",
+  /* rpm to 6 digits: a slow speed is not "0 rpm" */
+  fprintf(out, "  model %s, %s bearing, %d pad%s, %.4g Hz (%.6g rpm), %s\n",
           tpjb__level_name(c->model.level), tilting ? "tilting-pad" : "fixed-geometry",
-          c->bearing.n_pads, c->operating.speed / (2 * TPJB_PI),
+          c->bearing.n_pads, c->bearing.n_pads == 1 ? "" : "s",
+          c->operating.speed / (2 * TPJB_PI),
           c->operating.speed * 60 / (2 * TPJB_PI),
           r->converged ? "converged" : "NOT CONVERGED");
   fprintf(out, "  iterations %d, residual %.2e (tolerance %.2g), %ld factorizations, %.3g ms\n",
@@ -315,8 +317,12 @@ void tpjb_io_summary_print(FILE *out, const tpjb_case *c,
   fprintf(out, "  journal         e = [%.4g, %.4g] um, eps = %.4f (e/%s), attitude %.2f deg\n",
           1e6 * r->journal[0], 1e6 * r->journal[1], r->eccentricity_ratio,
           tilting ? "C_b" : "C", r->attitude_angle * RAD2DEG);
-  fprintf(out, "  Sommerfeld      %.4g (mu = %.4g Pa s at %.1f C)\n", r->sommerfeld,
-          r->mu_sommerfeld, K2C(supply_temperature(c, r)));
+  { /* S is infinite at zero load: not defined, n/a as in the summary's null */
+    char b1[NA_LEN];
+    fprintf(out, "  Sommerfeld      %s (mu = %.4g Pa s at %.1f C)\n",
+            na(b1, "%.4g", r->sommerfeld), r->mu_sommerfeld,
+            K2C(supply_temperature(c, r)));
+  }
   if (is_thd(c)) {
     fprintf(out, "  THD             %d outer iterations, %ld energy factorizations\n",
             r->thd_iterations, r->energy_factorizations);

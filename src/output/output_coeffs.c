@@ -152,10 +152,22 @@ static void print_reduced_header(FILE *out) {
           "Cyy");
 }
 
+/* the eight reduced coefficients, each %11.4g or n/a when not finite (a
+ * whirl frequency so high that the pads' w^2 M overflows: the summary has
+ * null there) */
+static void print_kc(FILE *out, const tpjb_dyncoef_reduced *r) {
+  const double v[8] = {r->K[0][0], r->K[0][1], r->K[1][0], r->K[1][1],
+                       r->C[0][0], r->C[0][1], r->C[1][0], r->C[1][1]};
+  for (int k = 0; k < 8; k++) {
+    if (isfinite(v[k])) fprintf(out, " %11.4g", v[k]);
+    else fprintf(out, " %11s", "n/a");
+  }
+  fprintf(out, "\n");
+}
+
 static void print_reduced(FILE *out, const tpjb_dyncoef_reduced *r, double speed) {
-  fprintf(out, "  %9.4g %7.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g\n",
-          HZ(r->Omega), r->Omega / speed, r->K[0][0], r->K[0][1], r->K[1][0],
-          r->K[1][1], r->C[0][0], r->C[0][1], r->C[1][0], r->C[1][1]);
+  fprintf(out, "  %9.4g %7.4g", HZ(r->Omega), r->Omega / speed);
+  print_kc(out, r);
 }
 
 static void print_matrix(FILE *out, const char *title, const tpjb_dyncoef_full *f,
@@ -215,9 +227,8 @@ void tpjb_io_coeffs_print(FILE *out, const tpjb_io_coeffs *d) {
                   q->res->eccentricity_ratio, q->res->attitude_angle * RAD2DEG);
         else
           fprintf(out, "  %9s %9s %8s %9s", "", "", "", "");
-        fprintf(out, " %9.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g\n",
-                HZ(r->Omega), r->K[0][0], r->K[0][1], r->K[1][0], r->K[1][1],
-                r->C[0][0], r->C[0][1], r->C[1][0], r->C[1][1]);
+        fprintf(out, " %9.4g", HZ(r->Omega));
+        print_kc(out, r);
       }
       for (int m = 0; m < q->res->warnings.n; m++) {
         const tpjb_warning *w = &q->res->warnings.w[m];
@@ -457,24 +468,26 @@ static void print_modes(FILE *out, const tpjb_stability *s) {
     fprintf(out, "  %d root(s) at s = 0 (|s| <= %.2g 1/s): a direction without "
             "stiffness%s\n", s->n_zero, s->zero_tol,
             s->n_zero > 1 ? " (and without damping: s^2 = 0)" : "");
-  fprintf(out, "  %s, growth rate %.4g 1/s\n", s->stable ? "stable" : "UNSTABLE", s->growth);
+  fprintf(out, "  %s, growth rate %s 1/s\n", s->stable ? "stable" : "UNSTABLE",
+          gfmt(b1, sizeof b1, 4, s->growth));
 }
 
 /* the rotor mode of one method on one line */
 static void print_rotor(FILE *out, const tpjb_stability *s) {
+  char b[32]; /* a growth rate of no root at all is -inf: n/a */
   if (s->rotor_mode >= 0) {
     const tpjb_mode *m = &s->modes[s->rotor_mode];
     fprintf(out, "log dec %.4g at %.4g Hz, %s whirl", m->log_dec, m->frequency_hz,
             mode_whirl(m));
     if (s->growth > m->re)
-      fprintf(out, "; another root grows faster: %s (growth rate %.4g 1/s)\n",
-              s->stable ? "stable" : "UNSTABLE", s->growth);
+      fprintf(out, "; another root grows faster: %s (growth rate %s 1/s)\n",
+              s->stable ? "stable" : "UNSTABLE", gfmt(b, sizeof b, 4, s->growth));
     else
       fprintf(out, " (%s)\n", s->stable ? "stable" : "UNSTABLE");
   } else {
     fprintf(out, "n/a: no forward or planar oscillatory journal mode "
-            "(overdamped), %s (growth rate %.4g 1/s)\n",
-            s->stable ? "stable" : "UNSTABLE", s->growth);
+            "(overdamped), %s (growth rate %s 1/s)\n",
+            s->stable ? "stable" : "UNSTABLE", gfmt(b, sizeof b, 4, s->growth));
   }
 }
 

@@ -2,7 +2,10 @@
 # Input checks through the program (issue 16 items 9, 10, 17): the bare-
 # number warning on stderr from check and run alike, with the key and the
 # SI value; `check` of a rotor case names what it holds (elements, supports
-# by kind), not "0 pads"; a too-large case file gets its size and the limit.
+# by kind), not "0 pads"; a too-large case file gets its size and the limit;
+# the bearing commands refuse a rotor case without a tpjb bearing with one
+# located line; a folder as the case gives the reason; the text summary
+# prints n/a where the summary has null (never inf or nan).
 # usage: test_input_cli.sh TPJB
 set -u
 TPJB=$1
@@ -75,6 +78,39 @@ R="--set rotor.material.density=7.81: rotor.material.density: warning: the bare 
 expect check-rotor-warns 0 err "$R" "$TPJB" check rotor-two-disc --set rotor.material.density=7.81
 expect rotor-warns 0 err "$R" "$TPJB" rotor rotor-two-disc --set rotor.material.density=7.81
 expect check-rotor-case-warns 0 err "$R" "$TPJB" check rotor-paper000-w1 --set rotor.material.density=7.81
+
+# a rotor case without a tpjb bearing (rotor-two-disc: constant
+# coefficients) has nothing for the bearing commands: one located line
+# that says so and exit 2, not the bearing's "journal_radius ... 0 m"
+N="rotor-two-disc:1:1: a rotor case without a tpjb bearing (no bearing section, and its supports are constant coefficients, coefficient tables or rigid): no bearing to solve; run it with tpjb rotor"
+for cmd in run coeffs stability; do
+  expect "$cmd-rotor-no-bearing" 2 err "$N" "$TPJB" $cmd rotor-two-disc
+  checks=$((checks + 1)); grep -q "journal_radius" "$tmp/err" && fail "$cmd rotor-two-disc: $(cat "$tmp/err")"
+done
+expect envelope-rotor-no-bearing 2 err "$N" "$TPJB" envelope rotor-two-disc \
+  --set 'envelope.pad_clearance=[-1 um, 1 um]'
+expect check-rotor-no-bearing 0 out "rotor-two-disc: ok (two-disc rotor" "$TPJB" check rotor-two-disc
+
+# a folder given as the case: the reason, from check and run alike
+mkdir "$tmp/folder.yaml"
+expect check-folder 2 err "folder.yaml: cannot read: Is a directory" "$TPJB" check "$tmp/folder.yaml"
+expect run-folder 2 err "folder.yaml: cannot read: Is a directory" "$TPJB" run "$tmp/folder.yaml"
+
+# the text summary prints n/a, never inf or nan: S at zero load is not
+# defined (null in the summary), the reduced coefficients at a whirl
+# frequency where the pads' w^2 M overflows, a growth rate of no root
+expect zero-load-S 0 out "Sommerfeld      n/a" "$TPJB" run dtu-two-pad --set 'operating.load=[0, 0]'
+expect coeffs-huge-freq 0 out "n/a" "$TPJB" coeffs dtu-two-pad --freq 1e300x
+expect stability-huge-mass 0 out "growth rate n/a 1/s" "$TPJB" stability dtu-two-pad --mass 1e30
+for a in "run dtu-two-pad --set operating.load=[0,0]" "coeffs dtu-two-pad --freq 1e300x" \
+         "stability dtu-two-pad --mass 1e30"; do
+  checks=$((checks + 1))
+  "$TPJB" $a >"$tmp/out" 2>/dev/null
+  grep -qiwE -- "-?(nan|inf)" "$tmp/out" && fail "tpjb $a prints: $(grep -iwE -- '-?(nan|inf)' "$tmp/out" | head -2)"
+done
+# a slow speed is not printed as 0 rpm
+expect slow-rpm 0 out "(0.06 rpm)" "$TPJB" run florence-five-pad --set 'operating.speed=0.06 rpm' \
+  --set 'operating.load=[0, -20 N]'
 
 # a case file above the limit: its size and the limit
 python3 -c "open('$tmp/big.yaml','w').write('# ' + 'x' * (5 << 20) + '\n')"
