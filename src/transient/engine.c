@@ -20,6 +20,10 @@
 #include "pad_elastic.h"
 #include "transient_impl.h"
 
+/* The horizon of the consistent initial condition in units of the rate
+ * scale's time 1 / r (T2, T4): IDACalcIC's Newton step is 1e-3 of it. */
+#define IC_HORIZON 100.0
+
 void tpjb_transient_params_default(tpjb_transient_params *p) {
   memset(p, 0, sizeof *p);
   p->rtol = 1e-6;
@@ -759,7 +763,12 @@ static int run(tpjb_transient *tr, double t0, const double *x0,
   if (flag == IDA_SUCCESS)
     flag = IDASVtolerances(tr->ida, tr->p.rtol, tr->atol);
   if (flag == IDA_SUCCESS) {
-    const double t1 = t0 + fmin(dt_out, t_end - t0);
+    /* IDACalcIC takes its Newton step h as 1e-3 of the distance to t1: the
+     * first sample, but at most IC_HORIZON / rate, so that h stays below
+     * the system's time scale 1 / rate (T2: with a 100 s output interval
+     * h = 0.1 s is hundreds of the journal's periods on the film, and the
+     * initial condition failed at t = 0) */
+    const double t1 = t0 + fmin(fmin(dt_out, t_end - t0), IC_HORIZON / rate);
     flag = IDACalcIC(tr->ida, IDA_YA_YDP_INIT, t1);
     if (flag == IDA_SUCCESS) flag = IDAGetConsistentIC(tr->ida, tr->y, tr->yp);
   }

@@ -127,5 +127,23 @@ check no-solution 4 "$TPJB" run tests/cli/position-outside.yaml
 # exit 2: bad input through the run command too
 check bad-set 2 "$TPJB" run --set bearing.length=-1
 check check-ok 0 "$TPJB" check cases/dtu-two-pad.yaml
+# a transient sampled every 100 s: the consistent initial condition is
+# found on the system's time scale, not on 1e-3 of the output interval
+# (IDACalcIC failed at t = 0, exit 3); the journal released at its
+# equilibrium stays there: h_min and the film force are the static solve's
+# to the integrator's tolerance (rtol 1e-6)
+"$TPJB" run dtu-two-pad --json >"$tmp/static.json" 2>/dev/null
+check transient-long-interval 0 "$TPJB" transient dtu-two-pad --set 'transient.duration=200 s' \
+  --set 'transient.output_interval=100 s' --json
+checks=$((checks + 1))
+python3 - "$tmp/out" "$tmp/static.json" <<'PY' || { fails=$((fails+1)); echo "FAIL transient-long-interval: not the equilibrium"; }
+import json, sys
+t = json.load(open(sys.argv[1]))["transient"]
+s = json.load(open(sys.argv[2]))
+f = t["final"]
+assert t["samples"] == 3 and f["time_s"] == 200, (t["samples"], f["time_s"])
+assert abs(f["h_min_m"] / s["h_min_m"] - 1) < 1e-6, (f["h_min_m"], s["h_min_m"])
+assert abs(f["film_force_N"][1] - 700) < 700e-6 and abs(f["film_force_N"][0]) < 700e-6, f["film_force_N"]
+PY
 echo "test_cli: $checks checks, $fails failed"
 [ "$fails" = 0 ]
