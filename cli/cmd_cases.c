@@ -11,8 +11,11 @@ int cmd_cases(int argc, char **argv) {
     return EXIT_OK;
   }
   if (argc == 1) {
+    int w = 0; /* the longest name's width: the descriptions in one column */
     for (int i = 0; i < tpjb_io_builtin_count(); i++)
-      printf("%-20s %s%s\n", tpjb_io_builtin_name(i),
+      if ((int)strlen(tpjb_io_builtin_name(i)) > w) w = (int)strlen(tpjb_io_builtin_name(i));
+    for (int i = 0; i < tpjb_io_builtin_count(); i++)
+      printf("%-*s  %s%s\n", w, tpjb_io_builtin_name(i),
              tpjb_io_builtin_description(i),
              strcmp(tpjb_io_builtin_name(i), TPJB_IO_DEFAULT_CASE) ? ""
                                                                    : " (default)");

@@ -28,6 +28,15 @@ check cases 0 "$TPJB" cases
 for c in dtu-two-pad florence-five-pad plain-journal; do
   grep -q "^$c " "$tmp/out" || { fails=$((fails+1)); echo "FAIL cases lists $c"; }
 done
+# the descriptions in one column, two spaces after the longest name
+checks=$((checks + 1))
+python3 - "$tmp/out" <<'PY' || { fails=$((fails+1)); echo "FAIL cases: descriptions not in one column"; }
+import re, sys
+rows = [l.rstrip("\n") for l in open(sys.argv[1]) if l.strip()]
+cols = {re.match(r"\S+ +", l).end() for l in rows}
+w = max(len(l.split()[0]) for l in rows)
+assert cols == {w + 2}, (cols, w)
+PY
 check cases-show 0 "$TPJB" cases show plain-journal
 grep -q 'bearing:' "$tmp/out" || { fails=$((fails+1)); echo "FAIL cases show text"; }
 check cases-show-unknown 2 "$TPJB" cases show nope
