@@ -93,6 +93,15 @@ int cmd_plot(int argc, char **argv) {
     fprintf(stderr, "tpjb plot: no results folder given (tpjb plot DIR)\n");
     return EXIT_USAGE;
   }
+  const char *other = tpjb_io_folder_unplotted(dir);
+  if (other) { /* not "summary.json: pads: expected a list of 1 to 16 pads" */
+    fprintf(stderr,
+            "tpjb plot: %s is a results folder of tpjb %s, which tpjb plot does "
+            "not redraw (its plots are drawn by the command: tpjb %s CASE -o %s "
+            "--plots)\n",
+            dir, other, other, dir);
+    return EXIT_USAGE;
+  }
   if (tpjb_io_is_rotor_folder(dir)) /* rotor block (above) */
     return plot_rotor_folder(dir, formats, report);
   if (tpjb_io_is_sweep_folder(dir)) /* sweep block (above) */

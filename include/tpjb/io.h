@@ -174,6 +174,10 @@ int tpjb_io_is_coeffs_folder(const char *dir);
  * sweep.json); tpjb_io_write_sweep_folder_plots redraws its sweep plots
  * (DIR/plots/sweep_*) from sweep.json and sweep_plan.json. */
 int tpjb_io_is_sweep_folder(const char *dir);
+/* The command ("transient", "envelope") whose results folder DIR is when
+ * tpjb plot does not redraw that kind (its plots are drawn by the command
+ * itself with --plots), else NULL (plot_folders.c). */
+const char *tpjb_io_folder_unplotted(const char *dir);
 int tpjb_io_write_sweep_folder_plots(const char *dir, unsigned formats,
                                      tpjb_ctx *ctx);
 /* The coefficient plots of such a folder, read back from those files,

@@ -33,3 +33,12 @@ int tpjb_io_is_rotor_folder(const char *dir) {
   json_decref(j);
   return yes;
 }
+
+const char *tpjb_io_folder_unplotted(const char *dir) {
+  /* transient.h5 and checkpoint are tpjb transient's only (mechanical and
+   * thermal), envelope.csv tpjb envelope's (docs/user/cli.md "results
+   * folder"): summary.json there has no pads for the bearing plots */
+  if (has_file(dir, "transient.h5") || has_file(dir, "checkpoint")) return "transient";
+  if (has_file(dir, "envelope.csv")) return "envelope";
+  return NULL;
+}

@@ -136,6 +136,18 @@ check no-solution 4 "$TPJB" run tests/cli/position-outside.yaml
 # exit 2: bad input through the run command too
 check bad-set 2 "$TPJB" run --set bearing.length=-1
 check check-ok 0 "$TPJB" check cases/dtu-two-pad.yaml
+# tpjb plot of a transient or envelope folder: what it is and what draws
+# its plots, exit 2 (not "summary.json: pads: expected a list ...")
+"$TPJB" transient florence-five-pad-transient -o "$tmp/tr" >/dev/null 2>&1
+check plot-transient-folder 2 "$TPJB" plot "$tmp/tr"
+checks=$((checks + 1))
+grep -qF "is a results folder of tpjb transient, which tpjb plot does not redraw (its plots are drawn by the command: tpjb transient CASE -o $tmp/tr --plots)" "$tmp/err" \
+  || { fails=$((fails+1)); echo "FAIL plot-transient-folder: $(cat "$tmp/err")"; }
+"$TPJB" envelope florence-five-pad --set 'envelope.pad_clearance=[-5 um, 5 um]' -o "$tmp/en" >/dev/null 2>&1
+check plot-envelope-folder 2 "$TPJB" plot "$tmp/en"
+checks=$((checks + 1))
+grep -qF "is a results folder of tpjb envelope" "$tmp/err" \
+  || { fails=$((fails+1)); echo "FAIL plot-envelope-folder: $(cat "$tmp/err")"; }
 # a transient sampled every 100 s: the consistent initial condition is
 # found on the system's time scale, not on 1e-3 of the output interval
 # (IDACalcIC failed at t = 0, exit 3); the journal released at its
