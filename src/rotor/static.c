@@ -42,8 +42,10 @@ static int sub_solve(const tpjb_rotor *r, const double *A, const int *idx,
   if (info == 0) /* column-major view = A^T: its inf-norm condition */
     info = LAPACKE_dgecon_work(LAPACK_COL_MAJOR, 'I', m, w, m, anorm, &rcond,
                                r->sw, r->ipiv + r->n_dofs + 1);
+  /* a rotor its supports do not hold is the case's problem (exit 2, e.g.
+   * one support, or a support of zero stiffness), not an internal error */
   if (info != 0 || !(rcond > 1e-14))
-    return TPJB_ERROR(ctx, TPJB_ERR_SINGULAR,
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "rotor: the static stiffness is singular (rcond %.1e: "
                       "the rotor needs supports that hold it in X and Y and "
                       "against tilting)",

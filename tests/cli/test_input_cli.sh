@@ -91,6 +91,13 @@ expect envelope-rotor-no-bearing 2 err "$N" "$TPJB" envelope rotor-two-disc \
   --set 'envelope.pad_clearance=[-1 um, 1 um]'
 expect check-rotor-no-bearing 0 out "rotor-two-disc: ok (two-disc rotor" "$TPJB" check rotor-two-disc
 
+# a rotor its supports do not hold (a support of zero stiffness): the
+# case's problem, exit 2 (was 1, an internal error), from rotor and transient
+U="rotor: the static stiffness is singular (rcond"
+expect rotor-unsupported 2 err "$U" "$TPJB" rotor rotor-two-disc --set 'rotor.bearings[1].K=0'
+expect transient-unsupported 2 err "$U" "$TPJB" transient rotor-two-disc --set 'rotor.bearings[1].K=0' \
+  --set transient.duration=0.01 --set 'transient.speed=1000 rpm'
+
 # a folder given as the case: the reason, from check and run alike
 mkdir "$tmp/folder.yaml"
 expect check-folder 2 err "folder.yaml: cannot read: Is a directory" "$TPJB" check "$tmp/folder.yaml"

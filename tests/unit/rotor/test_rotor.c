@@ -321,7 +321,8 @@ static void test_errors(tpjb_ctx *ctx) {
   vr_support(p, 0.5, TPJB_SUPPORT_RIGID);
   CHECK_STATUS(tpjb_rotor_create(p, ctx, &r), 0);
   tpjb_rotor_static_result st;
-  CHECK_STATUS(tpjb_rotor_static(r, &st, NULL, ctx), TPJB_ERR_SINGULAR);
+  CHECK_STATUS(tpjb_rotor_static(r, &st, NULL, ctx), TPJB_ERR_INPUT); /* one support: exit 2 */
+  CHECK(strstr(tpjb_ctx_message(ctx), "the rotor needs supports that hold it") != NULL);
   CHECK(r != NULL);
   tpjb_rotor_destroy(&r);
   CHECK(r == NULL);
