@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "tpjb/linalg.h"
+#include "tpjb/sweep.h"
 
 const char *cli_value(const char *cmd, int argc, char **argv, int *a) {
   if (*a + 1 >= argc) {
@@ -56,6 +57,7 @@ int cli_case_open(const cli_args *o, tpjb_case *c, tpjb_io_output *oo,
   int st = oo ? tpjb_io_case_read_output(source, sets, o->n_sets, c, oo, ctx)
               : tpjb_io_case_read(source, sets, o->n_sets, c, ctx);
   if (st >= 0) st = tpjb_analysis_need_bearing(source, c, ctx);
+  if (st >= 0) st = tpjb_sweep_check_case(source, sets, o->n_sets, ctx);
   if (st < 0) { /* the message names file, line, key */
     fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
     return cli_exit_code(st);

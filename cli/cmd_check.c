@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "tpjb/sweep.h"
 
 static void check_usage(FILE *out) {
   fprintf(out, "usage: tpjb check CASE [--set KEY=VALUE ...]\n"
@@ -82,6 +83,9 @@ int cmd_check(int argc, char **argv) {
   }
   tpjb_case *c = malloc(sizeof *c);
   int st = c ? tpjb_io_case_read(source, sets, n_sets, c, ctx) : TPJB_ERR_NOMEM;
+  /* the sweep: section as tpjb sweep would plan it (a typo in its keys or
+   * a bad value is refused here, not only when the sweep starts) */
+  if (st >= 0) st = tpjb_sweep_check_case(source, sets, n_sets, ctx);
   if (st < 0) {
     fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);

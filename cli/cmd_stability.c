@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "tpjb/sweep.h"
 
 static void stability_usage(FILE *out) {
   fprintf(out,
@@ -156,6 +157,7 @@ int cmd_stability(int argc, char **argv) {
   rq.massless_pads = massless;
   int st = c ? tpjb_io_case_read(source, sets, n_sets, c, ctx) : TPJB_ERR_NOMEM;
   if (st >= 0) st = tpjb_analysis_need_bearing(source, c, ctx);
+  if (st >= 0) st = tpjb_sweep_check_case(source, sets, n_sets, ctx);
   if (st < 0) {
     fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "tpjb/sweep.h"
 
 static void transient_usage(FILE *out) {
   fprintf(out,
@@ -92,6 +93,8 @@ int cmd_transient(int argc, char **argv) {
     goto done;
   }
   int st = tpjb_io_case_read_transient(o.source, o.sets, o.n_sets, c, t, ctx);
+  if (st >= 0 && !t->rotor_case)
+    st = tpjb_sweep_check_case(o.source, o.sets, o.n_sets, ctx);
   if (st < 0) {
     fprintf(stderr, "%s\n", tpjb_ctx_message(ctx));
     rc = cli_exit_code(st);

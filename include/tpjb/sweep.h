@@ -33,6 +33,12 @@ int tpjb_sweep_create(const char *source, const char *const *sets,
                       int n_sets, const char *const *specs, int n_specs,
                       tpjb_ctx *ctx, tpjb_sweep **out);
 void tpjb_sweep_destroy(tpjb_sweep **s);
+/* The case's sweep: section checked as tpjb_sweep_create plans it (every
+ * key, every value through the case reader, the number of points), with
+ * the same messages; TPJB_SUCCESS when the case has none (tpjb check,
+ * run, coeffs and stability: docs/user/input.md "sweep"). */
+int tpjb_sweep_check_case(const char *source, const char *const *sets, int n_sets,
+                          tpjb_ctx *ctx);
 int tpjb_sweep_n_points(const tpjb_sweep *s);
 int tpjb_sweep_n_keys(const tpjb_sweep *s);
 const char *tpjb_sweep_key(const tpjb_sweep *s, int key);

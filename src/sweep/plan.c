@@ -376,9 +376,29 @@ static int parse_point(const tpjb_sweep *s, const char *const *extra,
 
 static void plan_hash(tpjb_sweep *s);
 
+static int plan_create(const char *source, const char *const *sets, int n_sets,
+                       const char *const *specs, int n_specs, int need_keys,
+                       tpjb_ctx *ctx, tpjb_sweep **out);
+
 int tpjb_sweep_create(const char *source, const char *const *sets,
                       int n_sets, const char *const *specs, int n_specs,
                       tpjb_ctx *ctx, tpjb_sweep **out) {
+  return plan_create(source, sets, n_sets, specs, n_specs, 1, ctx, out);
+}
+
+int tpjb_sweep_check_case(const char *source, const char *const *sets, int n_sets,
+                          tpjb_ctx *ctx) {
+  tpjb_sweep *s = NULL;
+  int st = plan_create(source, sets, n_sets, NULL, 0, 0, ctx, &s);
+  tpjb_sweep_destroy(&s);
+  return st;
+}
+
+/* need_keys 0: a case without a sweep: section is a plan of no points
+ * (*out NULL, TPJB_SUCCESS), for tpjb_sweep_check_case */
+static int plan_create(const char *source, const char *const *sets, int n_sets,
+                       const char *const *specs, int n_specs, int need_keys,
+                       tpjb_ctx *ctx, tpjb_sweep **out) {
   *out = NULL;
   tpjb_sweep *s = calloc(1, sizeof *s);
   if (!s) return TPJB_ERROR(ctx, TPJB_ERR_NOMEM, "out of memory");
@@ -422,6 +442,11 @@ int tpjb_sweep_create(const char *source, const char *const *sets,
     s->keys[s->n_keys - 1] = tmp;
     k = &s->keys[s->n_keys - 1];
     st = key_parse_list(k, where, eq + 1, &u, ctx);
+  }
+  if (!st && s->n_keys == 0 && !need_keys) { /* nothing to check */
+    tpjb_units_destroy(&u);
+    tpjb_sweep_destroy(&s);
+    return TPJB_SUCCESS;
   }
   if (!st && s->n_keys == 0)
     st = TPJB_ERROR(ctx, TPJB_ERR_INPUT,

@@ -98,6 +98,25 @@ expect rotor-unsupported 2 err "$U" "$TPJB" rotor rotor-two-disc --set 'rotor.be
 expect transient-unsupported 2 err "$U" "$TPJB" transient rotor-two-disc --set 'rotor.bearings[1].K=0' \
   --set transient.duration=0.01 --set 'transient.speed=1000 rpm'
 
+# the sweep: section is checked by check, run, coeffs, stability and
+# transient as tpjb sweep plans it: a typo in a swept key was "ok"
+"$TPJB" cases show dtu-two-pad >"$tmp/swept.yaml"
+printf 'sweep:\n  operating.sped: [10 Hz, 20 Hz]\n' >>"$tmp/swept.yaml"
+K="swept.yaml: sweep.operating.sped, value 1 ('10 Hz'): --set operating.sped=10 Hz: operating.sped: unknown key (expected one of: speed,"
+for cmd in check run coeffs stability; do
+  expect "$cmd-sweep-typo" 2 err "$K" "$TPJB" $cmd "$tmp/swept.yaml"
+done
+expect transient-sweep-typo 2 err "$K" "$TPJB" transient "$tmp/swept.yaml" --set transient.duration=0.01
+expect sweep-typo 2 err "$K" "$TPJB" sweep "$tmp/swept.yaml" -o "$tmp/swept-out"
+# a value the reader refuses: the same line from check as from sweep
+sed -i 's/operating.sped: \[10 Hz, 20 Hz\]/operating.speed: [10 Hz, -20 Hz]/' "$tmp/swept.yaml"
+V="sweep.operating.speed, value 2 ('-20 Hz'): --set operating.speed=-20 Hz: operating.speed: must be > 0 rad/s"
+expect check-sweep-value 2 err "$V" "$TPJB" check "$tmp/swept.yaml"
+# a good section: check is ok, run runs the base case
+sed -i 's/-20 Hz\]/20 Hz]/' "$tmp/swept.yaml"
+expect check-sweep-ok 0 out "swept.yaml: ok (" "$TPJB" check "$tmp/swept.yaml"
+expect run-sweep-ok 0 out "20 Hz (1200 rpm), converged" "$TPJB" run "$tmp/swept.yaml"
+
 # a folder given as the case: the reason, from check and run alike
 mkdir "$tmp/folder.yaml"
 expect check-folder 2 err "folder.yaml: cannot read: Is a directory" "$TPJB" check "$tmp/folder.yaml"
