@@ -28,6 +28,15 @@ check cases 0 "$TPJB" cases
 for c in dtu-two-pad florence-five-pad plain-journal; do
   grep -q "^$c " "$tmp/out" || { fails=$((fails+1)); echo "FAIL cases lists $c"; }
 done
+# the descriptions in one column, two spaces after the longest name
+checks=$((checks + 1))
+python3 - "$tmp/out" <<'PY' || { fails=$((fails+1)); echo "FAIL cases: descriptions not in one column"; }
+import re, sys
+rows = [l.rstrip("\n") for l in open(sys.argv[1]) if l.strip()]
+cols = {re.match(r"\S+ +", l).end() for l in rows}
+w = max(len(l.split()[0]) for l in rows)
+assert cols == {w + 2}, (cols, w)
+PY
 check cases-show 0 "$TPJB" cases show plain-journal
 grep -q 'bearing:' "$tmp/out" || { fails=$((fails+1)); echo "FAIL cases show text"; }
 check cases-show-unknown 2 "$TPJB" cases show nope
@@ -127,5 +136,35 @@ check no-solution 4 "$TPJB" run tests/cli/position-outside.yaml
 # exit 2: bad input through the run command too
 check bad-set 2 "$TPJB" run --set bearing.length=-1
 check check-ok 0 "$TPJB" check cases/dtu-two-pad.yaml
+# tpjb plot of a transient or envelope folder: what it is and what draws
+# its plots, exit 2 (not "summary.json: pads: expected a list ...")
+"$TPJB" transient florence-five-pad-transient -o "$tmp/tr" >/dev/null 2>&1
+check plot-transient-folder 2 "$TPJB" plot "$tmp/tr"
+checks=$((checks + 1))
+grep -qF "is a results folder of tpjb transient, which tpjb plot does not redraw (its plots are drawn by the command: tpjb transient CASE -o $tmp/tr --plots)" "$tmp/err" \
+  || { fails=$((fails+1)); echo "FAIL plot-transient-folder: $(cat "$tmp/err")"; }
+"$TPJB" envelope florence-five-pad --set 'envelope.pad_clearance=[-5 um, 5 um]' -o "$tmp/en" >/dev/null 2>&1
+check plot-envelope-folder 2 "$TPJB" plot "$tmp/en"
+checks=$((checks + 1))
+grep -qF "is a results folder of tpjb envelope" "$tmp/err" \
+  || { fails=$((fails+1)); echo "FAIL plot-envelope-folder: $(cat "$tmp/err")"; }
+# a transient sampled every 100 s: the consistent initial condition is
+# found on the system's time scale, not on 1e-3 of the output interval
+# (IDACalcIC failed at t = 0, exit 3); the journal released at its
+# equilibrium stays there: h_min and the film force are the static solve's
+# to the integrator's tolerance (rtol 1e-6)
+"$TPJB" run dtu-two-pad --json >"$tmp/static.json" 2>/dev/null
+check transient-long-interval 0 "$TPJB" transient dtu-two-pad --set 'transient.duration=200 s' \
+  --set 'transient.output_interval=100 s' --json
+checks=$((checks + 1))
+python3 - "$tmp/out" "$tmp/static.json" <<'PY' || { fails=$((fails+1)); echo "FAIL transient-long-interval: not the equilibrium"; }
+import json, sys
+t = json.load(open(sys.argv[1]))["transient"]
+s = json.load(open(sys.argv[2]))
+f = t["final"]
+assert t["samples"] == 3 and f["time_s"] == 200, (t["samples"], f["time_s"])
+assert abs(f["h_min_m"] / s["h_min_m"] - 1) < 1e-6, (f["h_min_m"], s["h_min_m"])
+assert abs(f["film_force_N"][1] - 700) < 700e-6 and abs(f["film_force_N"][0]) < 700e-6, f["film_force_N"]
+PY
 echo "test_cli: $checks checks, $fails failed"
 [ "$fails" = 0 ]
