@@ -132,6 +132,9 @@ typedef struct {
                               _EXACT (transient.md T17) */
   double film_tol;         /* the expansion's tolerance; 0 (default):
                               rtol */
+  int sample_films;        /* the output samples' films (transient.md T17
+                              "Samples"): TPJB_TRANSIENT_FILM_EXPANSION or
+                              _EXACT; default: film_model's */
   int pad_elasticity;      /* TPJB_TRANSIENT_PADS_FROZEN (default),
                               _QUASI_STATIC or _DYNAMIC (transient.md T18) */
   double pad_damping_ratio; /* the pads' modal damping ratio (dynamic;
@@ -141,6 +144,11 @@ typedef struct {
 void tpjb_io_transient_default(tpjb_io_transient *t);
 /* Speed at time t (rad/s): the profile, linear between its points, held
  * before the first and after the last. */
+/* 1 when the output samples come from the film expansion (transient.md
+ * T17 "Samples"): film_model and sample_films (or its default) both the
+ * expansion; the films that run may still be exact (JFO, a plant, elastic
+ * pads), and with them the samples. */
+int tpjb_io_transient_samples_expanded(const tpjb_io_transient *t);
 double tpjb_io_transient_speed_at(const tpjb_io_transient *t, double tt);
 
 /* Read a case (as tpjb_io_case_read: a file or a built-in name, --set
@@ -171,6 +179,9 @@ typedef struct {
   /* the grooves of each bearing's supply plant (docs/theory/supply.md §6;
    * 0: none, no supply datasets) */
   int n_grooves[TPJB_IO_TRANSIENT_MAX_BEARINGS];
+  /* the samples' films (transient.md T17 "Samples"): 1 the expansion's,
+   * 0 exact (each bearing group's attribute "samples") */
+  int samples_expansion;
   int n_nodes;
   int node[TPJB_IO_TRANSIENT_MAX_NODES];       /* node index */
   double node_z[TPJB_IO_TRANSIENT_MAX_NODES];  /* m */

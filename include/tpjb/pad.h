@@ -147,6 +147,15 @@ int tpjb_pad_evaluate(tpjb_pad *p, const double *q, const double *qdot,
                       const tpjb_pad_conditions *cond, unsigned what,
                       unsigned mask, tpjb_pad_eval *out, tpjb_ctx *ctx);
 
+/* The least film thickness over the cells at the film state q (m), where
+ * tpjb_pad_evaluate's h_min is taken (the same thickness: h = h0 + G q
+ * plus the pad's added thickness of tpjb_pad_set_deformation), and its
+ * position theta (rad), z (m) (either may be NULL), without a Reynolds
+ * solve; work: tpjb_pad_n_cells values. */
+void tpjb_pad_least_thickness(const tpjb_pad *p, const double *q, double *work,
+                              double *h_min, double *theta, double *z);
+/* The cells of the pad's grid (the length of its cell fields). */
+int tpjb_pad_n_cells(const tpjb_pad *p);
 /* Borrowed fields of the last evaluation (cells): p (Pa), h (m). */
 const double *tpjb_pad_pressure(const tpjb_pad *p);
 /* Fill fraction of each cell (nx nz) at the last evaluation: 1 in the full

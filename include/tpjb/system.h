@@ -190,9 +190,13 @@ int tpjb_system_residual(tpjb_system *s, const tpjb_system_map *map,
  * films' derivative in the journal speed of the conditions with each pad's
  * cavitated set and film properties frozen (tpjb_pad_speed_sensitivity;
  * transient.md T17c), the load and the pivot laws not depending on it.
- * One Reynolds sensitivity solve per pad; TPJB_ERR_INPUT under JFO. */
+ * One Reynolds sensitivity solve per pad; TPJB_ERR_INPUT under JFO.
+ * dQ (n_pads rows, may be NULL): each pad's dQ/domega; dp (n_pads
+ * pointers, may be NULL): each pad's dp/domega at its cells
+ * (tpjb_pad_n_cells values each). */
 int tpjb_system_speed_derivative(tpjb_system *s, const tpjb_system_map *map,
-                                 double *dFdW, tpjb_ctx *ctx);
+                                 double *dFdW, double (*dQ)[TPJB_Q_COUNT],
+                                 double *const *dp, tpjb_ctx *ctx);
 /* One pad at the film state q (rates qdot, NULL: at rest), what and mask
  * as tpjb_pad_evaluate, with the system's conditions; the error as above. */
 int tpjb_system_pad_evaluate(tpjb_system *s, int pad, const double *q,

@@ -143,6 +143,19 @@ typedef struct {
    * <= 0 (default): 10 rtol. */
   int film_model;
   double film_tol;
+  /* The films of the output samples (transient.md T17 "Samples"):
+   * TPJB_TRANSIENT_FILM_EXACT (the API's default) solves every bearing's
+   * films at each sample (and checks the expansions there);
+   * TPJB_TRANSIENT_FILM_EXPANSION (a case's default under the expansion,
+   * `transient.sample_films`) takes a sample's force and its pads' forces
+   * from the bearing's blended model at the sample's state, h_min from
+   * the geometry there (exact) and p_max from the pressure's first-order
+   * expansion (the films' pressure sensitivities of each model's exact
+   * solve); only where the expansion runs (film_model expansion, not
+   * JFO, plant or elastic pads), a sample where a model is the exact
+   * films, a film within h_closed, and the run's last sample (t_end) exact
+   * anyway. */
+  int sample_films;
   /* The pads' elastic deformation (transient.md T18), TEHD bearings:
    * TPJB_TRANSIENT_PADS_FROZEN (default) holds the static solution's added
    * film thickness; TPJB_TRANSIENT_PADS_QUASI_STATIC makes the pressure's
@@ -201,6 +214,8 @@ typedef struct {
   double film_error;
   long film_paused;      /* steps with the exact films while the expansions
                             paused (renewed at most every few steps) */
+  long samples_expanded; /* samples taken from the expansion (sample_films
+                            expansion; no film solve, not in residuals) */
 } tpjb_transient_stats;
 
 /* One output sample: time t (s), x (n, the map's coordinates, m or rad)
@@ -337,9 +352,17 @@ int tpjb_transient_integrate(tpjb_transient *tr, double t0, const double *x0,
                              tpjb_transient_sample_fn fn, void *user,
                              tpjb_transient_stats *stats, tpjb_ctx *ctx);
 
+/* 1 when the runs' output samples come from the film expansion
+ * (sample_films and film_model the expansion, and the expansion runs:
+ * not JFO, no plant's states, no elastic pads; transient.md T17
+ * "Samples"), 0 when every sample solves the films. */
+int tpjb_transient_samples_expanded(const tpjb_transient *tr);
+
 /* Bearing b's last evaluation (inside a sample callback: the sample's):
  * its map's coordinates x and rates v (n = map->n, borrowed) and its pads'
- * results (n_pads, borrowed). TPJB_ERR_INPUT for b out of range. */
+ * results (n_pads, borrowed). TPJB_ERR_INPUT for b out of range. A sample
+ * from the expansion (tpjb_transient_samples_expanded) gives each pad's
+ * Q, h_min, p_max and their positions; its other results are NAN. */
 int tpjb_transient_bearing_last(const tpjb_transient *tr, int b,
                                 const double **x, const double **v,
                                 const tpjb_pad_eval **ev);

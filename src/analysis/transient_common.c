@@ -17,6 +17,9 @@ void tpjb__transient_params_of(const tpjb_io_transient *t, tpjb_transient_params
   /* a case's expansion tolerance: rtol unless given (T17, "The default";
    * the API's film_tol <= 0 is 10 rtol) */
   tp->film_tol = t->film_tol > 0.0 ? t->film_tol : t->rtol;
+  /* the samples' films (T17 "Samples"): the key's, else the films' */
+  tp->sample_films = tpjb_io_transient_samples_expanded(t) ? TPJB_TRANSIENT_FILM_EXPANSION
+                                                           : TPJB_TRANSIENT_FILM_EXACT;
   tp->pad_elasticity = t->pad_elasticity; /* T18 */
   tp->pad_damping_ratio = t->pad_damping_ratio;
   tp->journal_mass = t->journal_mass; /* the rigid journal's; a rotor's unused */

@@ -456,6 +456,7 @@ int tpjb_analysis_transient_rotor_run(const tpjb_io_rotor_case *rc, const tpjb_i
     a->Cref[b] = sp->bearing.bearing.type == TPJB_BEARING_TILTING_PAD
                      ? p0->Cp * (1.0 - p0->preload) : p0->Cp;
   }
+  L->samples_expansion = tpjb_transient_samples_expanded(a->tr); /* T17 */
   if (L->n_bearings != tpjb_transient_n_bearings(a->tr))
     return TPJB_ERROR(ctx, TPJB_ERR_INTERNAL, "transient: %d bearings, the engine has %d",
                       L->n_bearings, tpjb_transient_n_bearings(a->tr));

@@ -385,6 +385,7 @@ int tpjb_analysis_transient_run(const tpjb_case *c, const tpjb_io_transient *t,
   snprintf(R->lay.bearing[0], sizeof R->lay.bearing[0], "journal");
   R->lay.n_pads[0] = tpjb_system_n_pads(a->S);
   R->lay.n_grooves[0] = tpjb_transient_n_grooves(a->tr, 0); /* supply.md §6 */
+  R->lay.samples_expansion = tpjb_transient_samples_expanded(a->tr); /* T17 */
   if ((st = tpjb_io_transient_block_init(&R->blk, &R->lay, (int)R->seg + 1, ctx)))
     return st;
   /* the orbit window: whole revolutions at the final speed, the journal */

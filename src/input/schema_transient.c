@@ -282,6 +282,8 @@ static const key transient_keys[] = {
     {"film_model", tpjb__read_enum, offsetof(tpjb_io_transient, film_model), 0,
      TPJB_QTY_NONE, 0, 0, &tpjb__film_model_enum},
     NUM("film_tol", tpjb_io_transient, film_tol, TPJB_QTY_NONE, 1e-12, 0.1, 0),
+    {"sample_films", tpjb__read_enum, offsetof(tpjb_io_transient, sample_films), 0,
+     TPJB_QTY_NONE, 0, 0, &tpjb__film_model_enum}, /* T17 "Samples" */
     {"pad_elasticity", tpjb__read_enum, offsetof(tpjb_io_transient, pad_elasticity),
      0, TPJB_QTY_NONE, 0, 0, &tpjb__pad_elasticity_enum}, /* T18 */
     NUM("pad_damping_ratio", tpjb_io_transient, pad_damping_ratio, TPJB_QTY_NONE, 0,
@@ -296,6 +298,8 @@ static int transient_finish(rd *r, const item *map, void *dst,
   struct fy_node *root = fy_document_root(r->fyd);
   t->rotor_case = root && tpjb__map_pair(root, "rotor") != NULL;
   int st;
+  /* the samples' films: the expansion's where the films are (T17) */
+  if (t->sample_films < 0) t->sample_films = t->film_model;
   /* the speed: the section's, else operating.speed (bearing cases) */
   if (!t->speed_given) {
     const tpjb_case *c = &r->ci->c;

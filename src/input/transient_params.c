@@ -27,6 +27,14 @@ void tpjb_io_transient_default(tpjb_io_transient *t) {
    * centre, its tolerance rtol (transient.md T17, "The default") */
   t->film_model = TPJB_TRANSIENT_FILM_EXPANSION;
   t->film_tol = 0.0;
+  /* the samples' films: as the films between solves unless given (T17
+   * "Samples"; resolved when the section is read) */
+  t->sample_films = -1;
+}
+
+int tpjb_io_transient_samples_expanded(const tpjb_io_transient *t) {
+  const int sf = t->sample_films < 0 ? t->film_model : t->sample_films;
+  return t->film_model == TPJB_TRANSIENT_FILM_EXPANSION && sf == TPJB_TRANSIENT_FILM_EXPANSION;
 }
 
 double tpjb_io_transient_speed_at(const tpjb_io_transient *t, double tt) {

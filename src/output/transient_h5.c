@@ -4,6 +4,8 @@
  *   /time                          [n]          s
  *   /speed_rpm                     [n]          rpm
  *   /nodes/<i>/x, y                [n]          m (attribute z_m)
+ *   /bearings/<name>                            attribute samples: "exact"
+ *                                               or "expansion" (T17)
  *   /bearings/<name>/journal_x, journal_y       [n]  m
  *   /bearings/<name>/force_x, force_y           [n]  N (film force)
  *   /bearings/<name>/h_min                      [n]  m
@@ -251,6 +253,13 @@ int tpjb_io_transient_h5_open(const char *dir,
       snprintf(name, sizeof name, "nodes/%d", lay->node[j]);
       hid_t g = H5Gopen2(h->f, name, H5P_DEFAULT);
       bad = g < 0 || put_attr_double(g, "z_m", lay->node_z[j]);
+      if (g >= 0) H5Gclose(g);
+    }
+    for (int b = 0; !bad && b < lay->n_bearings; b++) { /* T17 "Samples" */
+      snprintf(name, sizeof name, "bearings/%s", lay->bearing[b]);
+      hid_t g = H5Gopen2(h->f, name, H5P_DEFAULT);
+      bad = g < 0 || put_attr_string(g, "samples",
+                                     lay->samples_expansion ? "expansion" : "exact");
       if (g >= 0) H5Gclose(g);
     }
     if (!bad) bad = H5Fflush(h->f, H5F_SCOPE_GLOBAL) < 0;

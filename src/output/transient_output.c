@@ -307,6 +307,10 @@ char *tpjb_io_transient_json(const tpjb_io_transient_doc *d, tpjb_ctx *ctx) {
     json_t *fm = json_object();
     json_object_set_new(fm, "model", json_string(ex ? "expansion" : "exact"));
     json_object_set_new(fm, "tolerance", ex ? num(d->film_tol) : json_null());
+    /* the samples' films (T17 "Samples"): the expansion's where it ran */
+    json_object_set_new(fm, "samples",
+                        json_string(ex && tpjb_io_transient_samples_expanded(d->t)
+                                        ? "expansion" : "exact"));
     json_object_set_new(fm, "expanded_residuals", json_integer(d->film_expanded));
     json_object_set_new(fm, "renewals", json_integer(d->film_refreshes));
     json_object_set_new(fm, "checks", json_integer(d->film_checks));

@@ -468,6 +468,26 @@ static void generalized(const tpjb_pad *P, const double *v,
   symmetrize(P, Q);
 }
 
+/* The film thickness at the cells for the film state q, the pad's added
+ * thickness (TEHD: deformation and growths, overview.md §1) included,
+ * into h (the cells) */
+static void cell_thickness(const tpjb_pad *P, const double *q, double *h) {
+  tpjb_film_thickness(P->film, TPJB_AT_CELLS, q, h);
+  if (P->has_w)
+    for (int m = 0; m < P->ncell; m++) h[m] += P->wc[m];
+}
+
+void tpjb_pad_least_thickness(const tpjb_pad *P, const double *q, double *work,
+                              double *h_min, double *theta, double *z) {
+  cell_thickness(P, q, work);
+  const int k = argmin(work, P->ncell);
+  *h_min = work[k];
+  if (theta) *theta = tpjb_film_theta(P->film, k % P->nx);
+  if (z) *z = tpjb_film_z(P->film, k / P->nx);
+}
+
+int tpjb_pad_n_cells(const tpjb_pad *P) { return P->ncell; }
+
 int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
                       const tpjb_pad_conditions *cond, unsigned what,
                       unsigned mask, tpjb_pad_eval *out, tpjb_ctx *ctx) {
@@ -483,11 +503,10 @@ int tpjb_pad_evaluate(tpjb_pad *P, const double *q, const double *qdot,
   P->last_ok = 0;
   P->damp_mask = 0;
 
-  tpjb_film_thickness(P->film, TPJB_AT_CELLS, q, P->hc);
+  cell_thickness(P, q, P->hc);
   tpjb_film_thickness(P->film, TPJB_AT_XFACES, q, P->hx);
   tpjb_film_thickness(P->film, TPJB_AT_ZFACES, q, P->hz);
   if (P->has_w) { /* pad deformation and growths (TEHD), overview.md §1 */
-    for (int m = 0; m < nc; m++) P->hc[m] += P->wc[m];
     for (int m = 0; m < nfx; m++) P->hx[m] += P->wx[m];
     for (int m = 0; m < nfz; m++) P->hz[m] += P->wz[m];
   }

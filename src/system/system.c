@@ -331,10 +331,13 @@ void tpjb_system_mass(const tpjb_system *s, const tpjb_system_map *map,
 }
 
 int tpjb_system_speed_derivative(tpjb_system *s, const tpjb_system_map *map,
-                                 double *dFdW, tpjb_ctx *ctx) {
-  double dQ[TPJB_MAX_PADS][TPJB_Q_COUNT];
+                                 double *dFdW, double (*dQp)[TPJB_Q_COUNT],
+                                 double *const *dp, tpjb_ctx *ctx) {
+  double dQl[TPJB_MAX_PADS][TPJB_Q_COUNT];
+  double (*dQ)[TPJB_Q_COUNT] = dQp ? dQp : dQl;
   for (int i = 0; i < s->n_pads; i++) {
-    const int st = tpjb_pad_speed_sensitivity(s->pads[i], &s->cond, NULL, dQ[i], ctx);
+    const int st = tpjb_pad_speed_sensitivity(s->pads[i], &s->cond, dp ? dp[i] : NULL,
+                                              dQ[i], ctx);
     if (st < 0) return st;
   }
   /* the films' part of F only: the load and the pivot laws do not depend

@@ -40,6 +40,7 @@ void tpjb_transient_params_default(tpjb_transient_params *p) {
   p->n_modes = 0;
   p->film_model = TPJB_TRANSIENT_FILM_EXACT;
   p->film_tol = 0.0;
+  p->sample_films = TPJB_TRANSIENT_FILM_EXACT;
 }
 
 /* ---- create ------------------------------------------------------------ */
@@ -68,6 +69,7 @@ void tpjb_transient_destroy(tpjb_transient **trp) {
     tpjb_free(ctx, B->eJv);
     tpjb_free(ctx, B->eev);
     tpjb_free(ctx, B->eblk);
+    tpjb__tr_sample_destroy(B, ctx);
   }
   tpjb_free(ctx, tr->Pcp);
   tpjb_free(ctx, tr->Pri);
@@ -130,6 +132,11 @@ static void bearing_local(tr_bearing *B, const int jz[2], const int pz[2],
 int tpjb__tr_create(const tr_model *md, const tpjb_transient_params *p,
                     tpjb_ctx *ctx, tpjb_transient **out) {
   *out = NULL;
+  if (p->sample_films != TPJB_TRANSIENT_FILM_EXACT &&
+      p->sample_films != TPJB_TRANSIENT_FILM_EXPANSION)
+    return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
+                      "transient: sample_films must be TPJB_TRANSIENT_FILM_EXACT or "
+                      "_EXPANSION (got %d)", p->sample_films);
   if (!(p->rtol > 0.0 && p->rtol < 1.0))
     return TPJB_ERROR(ctx, TPJB_ERR_INPUT,
                       "transient: rtol must be in (0, 1) (got %g)", p->rtol);
@@ -364,6 +371,8 @@ int tpjb__tr_create(const tr_model *md, const tpjb_transient_params *p,
       B->eblk = tpjb_calloc(ctx, (2 * TR_CHAIN + 2) * (size_t)n * n, sizeof(double));
       fail = !B->pos || !B->F || !B->dFdx || !B->dFdv || !B->ev || !B->eJx ||
              !B->eJv || !B->eev || !B->eblk;
+      if (!fail && tr->p.sample_films == TPJB_TRANSIENT_FILM_EXPANSION)
+        fail = tpjb__tr_sample_create(tr, B, ctx) < 0; /* T17 samples */
       if (!fail) {
         B->cJ = B->eblk;
         B->bJx = B->cJ + 2 * TR_CHAIN * (size_t)n * n;
@@ -466,6 +475,12 @@ int tpjb_transient_bearing_last(const tpjb_transient *tr, int b, const double **
   if (v) *v = tr->b[b].vs;
   if (ev) *ev = tr->b[b].ev;
   return TPJB_SUCCESS;
+}
+
+int tpjb_transient_samples_expanded(const tpjb_transient *tr) {
+  return tr && tr->p.sample_films == TPJB_TRANSIENT_FILM_EXPANSION &&
+         tr->p.film_model == TPJB_TRANSIENT_FILM_EXPANSION && !tr->jfo &&
+         tr->na == 0 && tr->ne == 0;
 }
 
 int tpjb_transient_n_state(const tpjb_transient *tr) { return tr->m; }
@@ -596,17 +611,26 @@ static int fail_status(tpjb_transient *tr, int flag, double t,
   return rc;
 }
 
-/* The films of every bearing at a sample (z, w, t). */
+/* The films of every bearing at a sample (z, w, t): from the expansion
+ * (sample_films expansion, T17 "Samples") unless exact (the run's last
+ * sample) or the sample needs the exact films; else one exact solve. */
 static int sample_films(tpjb_transient *tr, double t, const double *z,
-                        const double *w, tpjb_ctx *ctx) {
+                        const double *w, int exact, tpjb_ctx *ctx) {
   double W, A, phi;
   tpjb__tr_speed(tr, t, &W, &A, &phi);
-  tr->residuals++;
-  int st = tpjb__tr_bearings_eval(tr, z, w, t, W, 0, ctx);
-  if (st < 0) return st;
-  /* T17: the sample's exact solve checks the expansions */
-  if (tpjb__tr_expansion_in_use(tr, W))
-    for (int b = 0; b < tr->nb; b++) tpjb__tr_expansion_check(tr, &tr->b[b], t);
+  const int from_exp = tr->p.sample_films == TPJB_TRANSIENT_FILM_EXPANSION;
+  if (from_exp && !exact && tpjb__tr_sample_expansion(tr, z, w, t, W)) {
+    tr->fm_samples++;
+  } else {
+    tr->residuals++;
+    int st = tpjb__tr_bearings_eval(tr, z, w, t, W, 0, ctx);
+    if (st < 0) return st;
+    /* T17: an exact sample checks the expansions (sample_films exact
+     * only: with the expansion's samples the checks are the steps' own,
+     * the same whether the run's last sample is exact or not) */
+    if (!from_exp && tpjb__tr_expansion_in_use(tr, W))
+      for (int b = 0; b < tr->nb; b++) tpjb__tr_expansion_check(tr, &tr->b[b], t);
+  }
   for (int b = 0; b < tr->nb; b++) {
     const tr_bearing *B = &tr->b[b];
     tpjb_transient_film *f = &tr->film[b];
@@ -633,7 +657,7 @@ typedef struct {
 } sink;
 
 static int emit(tpjb_transient *tr, const sink *sk, double t, N_Vector yv,
-                tpjb_ctx *ctx, int *rc) {
+                int exact, tpjb_ctx *ctx, int *rc) {
   const int m = tr->m;
   const double *y = N_VGetArrayPointer(yv);
   if (tr->na)
@@ -646,7 +670,7 @@ static int emit(tpjb_transient *tr, const sink *sk, double t, N_Vector yv,
     return r != 0;
   }
   if (!sk->sfn) return 0;
-  int st = sample_films(tr, t, y, y + m, ctx);
+  int st = sample_films(tr, t, y, y + m, exact, ctx);
   if (st == TPJB_ERR_NO_SOLUTION) { /* a film closed at the sample (T14) */
     char msg[1024];
     snprintf(msg, sizeof msg, "%s", tpjb_ctx_message(ctx));
@@ -670,6 +694,13 @@ static int emit(tpjb_transient *tr, const sink *sk, double t, N_Vector yv,
   return r != 0;
 }
 
+/* 1 for sample k of a run from t0 every dt to t_end when it is the last
+ * (the next one beyond t_end, as the loops below decide) */
+static int last_sample(double t0, long k, double dt, double t_end) {
+  const double tout = t0 + (double)k * dt, next = t0 + (double)(k + 1) * dt;
+  return tout >= t_end || next > t_end * (1.0 + 1e-14);
+}
+
 static int run(tpjb_transient *tr, double t0, const double *x0,
                const double *v0, double t_end, double dt_out, const sink *sk,
                tpjb_transient_stats *stats, tpjb_ctx *ctx) {
@@ -691,7 +722,7 @@ static int run(tpjb_transient *tr, double t0, const double *x0,
   tr->fm = tr->p.film_model == TPJB_TRANSIENT_FILM_EXPANSION && !tr->jfo &&
            tr->na == 0 && tr->ne == 0; /* exact with the plant's, T18's states */
   tr->fm_tol = tr->p.film_tol > 0.0 ? tr->p.film_tol : 10.0 * tr->p.rtol;
-  tr->fm_expanded = tr->fm_refresh = tr->fm_checks = 0;
+  tr->fm_expanded = tr->fm_refresh = tr->fm_checks = tr->fm_samples = 0;
   tr->fm_err = 0.0;
   tr->fm_paused = 0;
   tr->fm_paused_steps = 0;
@@ -796,7 +827,7 @@ static int run(tpjb_transient *tr, double t0, const double *x0,
   long samples = 0;
   if (sk->fn || sk->sfn) {
     samples++;
-    stop = emit(tr, sk, t0, tr->y, ctx, &rc);
+    stop = emit(tr, sk, t0, tr->y, 0, ctx, &rc);
   }
   if (tr->jfo || tr->fm) {
     /* single steps, the histories committed after each (J7 step 2) or the
@@ -831,7 +862,9 @@ static int run(tpjb_transient *tr, double t0, const double *x0,
         }
         if (sk->fn || sk->sfn) {
           samples++;
-          stop = emit(tr, sk, tout < t ? tout : t, yv, ctx, &rc);
+          /* the run's last sample exact (the state a summary reports) */
+          stop = emit(tr, sk, tout < t ? tout : t, yv, last_sample(t0, k, dt_out, t_end),
+                      ctx, &rc);
         }
       }
       if (rc) break;
@@ -869,7 +902,7 @@ static int run(tpjb_transient *tr, double t0, const double *x0,
     }
     if (sk->fn || sk->sfn) {
       samples++;
-      stop = emit(tr, sk, t, tr->y, ctx, &rc);
+      stop = emit(tr, sk, t, tr->y, last_sample(t0, k, dt_out, t_end), ctx, &rc);
     }
     if (tout >= t_end) break;
   }
@@ -894,6 +927,7 @@ static int run(tpjb_transient *tr, double t0, const double *x0,
     stats->film_checks = tr->fm_checks;
     stats->film_error = tr->fm_err;
     stats->film_paused = tr->fm_paused_steps;
+    stats->samples_expanded = tr->fm_samples;
     long f = 0;
     for (int b = 0; b < tr->nb; b++) f += tpjb_system_factorizations(tr->b[b].S);
     stats->factorizations = f - fact0;

@@ -146,10 +146,8 @@ static void expansion_force(const tr_bearing *B, const double *F0,
   }
 }
 
-/* the chain's force at B's gathered xs, vs and t into F (Fex: the exact
- * force there, needed when an exact model weighs in) */
-static void chain_force(const tr_bearing *B, double t, double W,
-                        const double *Fex, double *F) {
+void tpjb__tr_chain_force(const tr_bearing *B, double t, double W,
+                          const double *Fex, double *F) {
   const int n = B->map.n;
   double L[TPJB_SYSTEM_MAX_DOFS] = {0}, w[TR_CHAIN];
   load_rows(B, t, L);
@@ -212,6 +210,16 @@ static int chain_push(tr_bearing *B, int exact, double t, double tau,
    * that every weight stays in [0, 1] */
   if (B->nch > 1) tau = fmax(tau, B->ct0[B->nch - 1] + B->ctau[B->nch - 1] - t);
   const int k = B->nch++;
+  /* the storage of the samples' part (T17 "Samples"): a slot no other
+   * model of the chain holds */
+  for (int sl = 0; sl < TR_CHAIN; sl++) {
+    int used = 0;
+    for (int j = 0; j < k; j++) used |= B->cslot[j] == sl;
+    if (!used) {
+      B->cslot[k] = sl;
+      break;
+    }
+  }
   B->cexact[k] = exact;
   B->ct0[k] = t;
   B->ctau[k] = tau;
@@ -238,6 +246,7 @@ static void chain_prune(tr_bearing *B, double t) {
   for (int k = drop; k < B->nch; k++) {
     const int d = k - drop;
     B->cexact[d] = B->cexact[k];
+    B->cslot[d] = B->cslot[k];
     B->ct0[d] = B->ct0[k];
     B->ctau[d] = B->ctau[k];
     memcpy(B->cF[d], B->cF[k], sizeof B->cF[d]);
@@ -284,7 +293,7 @@ int tpjb__tr_expansion_residual(tpjb_transient *tr, const double *z,
       tpjb__tr_bearing_gather(B, z, w);
       B->fx_valid = 0;
     }
-    if (B->nch) chain_force(B, t, W, Fex, B->F);
+    if (B->nch) tpjb__tr_chain_force(B, t, W, Fex, B->F);
   }
   if (solved) tr->residuals++;
   else tr->fm_expanded++;
@@ -375,7 +384,8 @@ static int renew_at(tpjb_transient *tr, int b, const double *z, const double *w,
   }
   if (st < 0) return st;
   if (B->evalid && (tr->fm_ws || B->eW == W)) observe(tr, B, t);
-  chain_push(B, 0, t, tr->fm_blend, W, B->F);
+  if (chain_push(B, 0, t, tr->fm_blend, W, B->F) && B->pm)
+    tpjb__tr_sample_keep(tr, B, B->nch - 1); /* the samples' part */
   set_latest(tr, B, t, W);
   B->ecentre = xc != NULL; /* about a centre (the static solution, a mean) */
   B->evalid = 1;

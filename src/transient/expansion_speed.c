@@ -31,11 +31,17 @@ void tpjb__tr_ws_setup(tpjb_transient *tr) {
 int tpjb__tr_ws_derivative(tpjb_transient *tr, int b, double W, tpjb_ctx *ctx) {
   tr_bearing *B = &tr->b[b];
   memset(B->dFdW, 0, sizeof B->dFdW);
+  if (B->pm) { /* the samples' part (T17 "Samples"): 0 without the term */
+    memset(B->sQW, 0, sizeof B->sQW);
+    for (int i = 0; i < tpjb_system_n_pads(B->S); i++)
+      memset(B->sdpW[i], 0, sizeof(double) * (size_t)B->pf_nc[i]);
+  }
   if (!tr->fm_ws) return TPJB_SUCCESS;
   /* a turbulent film at rest has no speed derivative of its flow factors
    * (Re = 0): the term stays 0 there, the distance renews the expansion */
   if (W == 0.0 && tpjb_turbulence_active(&B->cond.turbulence)) return TPJB_SUCCESS;
-  return tpjb_system_speed_derivative(B->S, &B->map, B->dFdW, ctx);
+  return tpjb_system_speed_derivative(B->S, &B->map, B->dFdW, B->pm ? B->sQW : NULL,
+                                      B->pm ? B->sdpW : NULL, ctx);
 }
 
 double tpjb__tr_ws_distance(const tpjb_transient *tr, double W, double Ws) {

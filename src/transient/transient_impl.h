@@ -18,6 +18,14 @@
 #define TR_MAX_LOCAL (4 + 3 * TPJB_MAX_PADS)
 #define TR_CHAIN 6 /* models blended at once by the film expansion (T17) */
 
+/* One pad's part of a film expansion for the output samples (T17
+ * "Samples"): its film state and rates at the model's exact solve, its
+ * generalized forces there and their derivatives in q, q' and the speed */
+typedef struct {
+  double q[TPJB_Q_COUNT], qd[TPJB_Q_COUNT], Q[TPJB_Q_COUNT], QW[TPJB_Q_COUNT];
+  double dQdq[TPJB_Q_COUNT][TPJB_Q_COUNT], dQdv[TPJB_Q_COUNT][TPJB_Q_COUNT];
+} tr_pad_model;
+
 /* One bearing system on the structure (T5): its map (journal X, Y first,
  * then the pads' coordinates), the structure coordinates its journal X, Y
  * are measured by (journal minus pedestal) and the z indices of its pads'
@@ -85,6 +93,21 @@ typedef struct {
    * expansion about a centre */
   double mb_pm[2 * TPJB_SYSTEM_MAX_DOFS], mb_pr;
   int mb_pvalid, ecentre;
+  /* the samples from the expansion (T17 "Samples", expansion_sample.c;
+   * NULL unless sample_films is the expansion): the storage slot of each
+   * chain model (cslot), per slot and pad its tr_pad_model (pm: TR_CHAIN
+   * x n_pads) and its pressure fields (pf: TR_CHAIN x pf_len; pad i's at
+   * pf_off[i]: p*, dp/dW, then dp/dq_l and dp/dq'_l for the pf_ncol[i]
+   * coordinates l of pf_mask[i]); the dQ/dW, dp/dW of the last solve
+   * with derivatives (sQW, sdpW: pointers into sfield), a cell work array */
+  int cslot[TR_CHAIN];
+  tr_pad_model *pm;
+  double *pf, *sfield, *swork, *sdpW[TPJB_MAX_PADS];
+  double sQW[TPJB_MAX_PADS][TPJB_Q_COUNT];
+  long pf_len;
+  long pf_off[TPJB_MAX_PADS];
+  int pf_ncol[TPJB_MAX_PADS], pf_nc[TPJB_MAX_PADS];
+  unsigned pf_mask[TPJB_MAX_PADS];
 } tr_bearing;
 
 /* A TABLE support of a rotor (T5b): its K, C against speed, in the
@@ -189,6 +212,7 @@ struct tpjb_transient {
   int fm;
   double fm_tol, fm_rate, fm_blend;
   long fm_expanded, fm_refresh, fm_checks;
+  long fm_samples;           /* samples taken from the expansion */
   /* renewals over the last steps; the steps the expansion stays paused */
   int fm_win_steps, fm_win_renew, fm_paused;
   long fm_paused_steps;
@@ -262,6 +286,24 @@ void tpjb__tr_expansion_derivs(tr_bearing *B, double t, const double **Jx,
 int tpjb__tr_expansion_residual(tpjb_transient *tr, const double *z,
                                 const double *w, double t, double W,
                                 tpjb_ctx *ctx);
+
+/* the chain's force at B's gathered xs, vs and t, speed W, into F (Fex:
+ * the exact force there, read only when an exact model weighs in) */
+void tpjb__tr_chain_force(const tr_bearing *B, double t, double W,
+                          const double *Fex, double *F);
+/* expansion_sample.c: the output samples from the expansion (T17
+ * "Samples"). The storage of bearing B (sample_films expansion; at
+ * create, every size fixed), its release; a new expansion just pushed as
+ * chain model k (its exact solve with derivatives just made at B's xs,
+ * vs): its pads' part kept; and every bearing's force, pads' forces,
+ * h_min, p_max at the sample (z, w, t), speed W, from the models into
+ * B->F, B->xs, B->vs, B->ev: 1 done, 0 when the sample needs the exact
+ * films (a model is the exact films, or a film within h_closed). */
+int tpjb__tr_sample_create(tpjb_transient *tr, tr_bearing *B, tpjb_ctx *ctx);
+void tpjb__tr_sample_destroy(tr_bearing *B, tpjb_ctx *ctx);
+void tpjb__tr_sample_keep(tpjb_transient *tr, tr_bearing *B, int k);
+int tpjb__tr_sample_expansion(tpjb_transient *tr, const double *z,
+                              const double *w, double t, double W);
 
 /* plant_transient.c: the bearings' supply plants as states of the DAE
  * (docs/theory/supply.md §6). Every function is a no-op without one. */

@@ -44,6 +44,8 @@ tpjb_test(verify_transient_forces SOURCES verify_transient_forces.c LABELS verif
 tpjb_test(verify_transient_jacobian SOURCES verify_transient_jacobian.c LABELS verify DEPS tpjb)
 tpjb_test(verify_transient_expansion SOURCES verify_transient_expansion.c LABELS verify DEPS tpjb)
 tpjb_test(verify_transient_expramp SOURCES verify_transient_expramp.c LABELS verify DEPS tpjb)
+# the output samples from the film expansion against exact films (T17 "Samples")
+tpjb_test(verify_transient_samples SOURCES verify_transient_samples.c LABELS verify DEPS tpjb)
 tpjb_test(verify_level1 SOURCES verify_level1.c LABELS verify)
 tpjb_test(verify_turbulence SOURCES verify_turbulence.c LABELS verify)
 tpjb_test(verify_turbulence_skip SOURCES verify_turbulence_skip.c LABELS verify)

@@ -58,7 +58,7 @@ static double fd_case(const char *name, const char *const *sets, int ns,
       v[j] = 0.05 * map.dof[j].x_scale * W * (j % 3 ? 1.0 : -1.0);
     }
     CHECK_STATUS(tpjb_system_residual(S, &map, x, v, 0.0, F, NULL, Jv, ev, ctx), 0);
-    CHECK_STATUS(tpjb_system_speed_derivative(S, &map, d, ctx), 0);
+    CHECK_STATUS(tpjb_system_speed_derivative(S, &map, d, NULL, NULL, ctx), 0);
     const double h = 1e-6;
     tpjb_pad_conditions cp = c0, cm = c0;
     cp.omega = W * (1.0 + h);
