@@ -283,9 +283,10 @@ def csolve(A, b):
     return [A[i][n_] / A[i][i] for i in range(n_)]
 
 
+# (the exact films: the subject is the transient's own 1x response)
 r = run("--json", "--set", "transient.forces=[{amplitude: [100 N, 0], frequency: 1x, "
         "phase: 30 deg}]", "--set", "transient.perturbation.displacement=[0, 0]",
-        "--set", "transient.orbit_revolutions=2")
+        "--set", "transient.orbit_revolutions=2", "--set", "transient.film_model=exact")
 check(r.returncode == 0, "forces: exit %d: %s" % (r.returncode, r.stderr))
 cf = subprocess.run([TPJB, "coeffs", CASE, "--json"], capture_output=True, text=True)
 check(cf.returncode == 0, "coeffs exit %d" % cf.returncode)
@@ -318,13 +319,22 @@ if r.returncode == 0 and cf.returncode == 0:
 # the same under the film expansion (T17): expanded about the orbit's centre
 # (the static solution at each checkpoint segment's start, the mean of the
 # last period), its 1x on the weak Y axis within 1 % and 1 deg of the linear
-# response (renewed at the segments' starts on the orbit it was -2.6 %)
+# response (renewed at the segments' starts on the orbit it was -2.6 %) with
+# its samples exact (each checks the expansions, T17 "Samples"); with the
+# samples from the expansion (the default) the complex 1x on Y within 1 %
+# of the linear response plus 0.25 film_tol C_b: the expansion's own error
+# in the motion between its 50-step checks (force within film_tol of the
+# force scales, the force of a change of each coordinate by C_b; measured
+# 0.18 film_tol C_b on this 2 film_tol C_b orbit)
 r = run("--json", "--set", "transient.forces=[{amplitude: [100 N, 0], frequency: 1x, "
         "phase: 30 deg}]", "--set", "transient.perturbation.displacement=[0, 0]",
-        "--set", "transient.orbit_revolutions=2", "--set", "transient.film_model=expansion")
+        "--set", "transient.orbit_revolutions=2", "--set", "transient.film_model=expansion",
+        "--set", "transient.sample_films=exact")
 check(r.returncode == 0, "forces, expansion: exit %d: %s" % (r.returncode, r.stderr))
 if r.returncode == 0 and cf.returncode == 0:
     ob = json.loads(r.stdout)["transient"]["orbits"][0]
+    check(json.loads(r.stdout)["transient"]["films"]["samples"] == "exact",
+          "sample_films=exact: transient.films.samples")
     print("1x force response, expansion: |X| %.6g |Y| %.6g" %
           (ob["amplitude_x_m"], ob["amplitude_y_m"]))
     check(close(ob["amplitude_x_m"], abs(q[0]), 0.01), "expansion: force |X| %g vs linear %g" %
@@ -334,6 +344,27 @@ if r.returncode == 0 and cf.returncode == 0:
     dph = (ob["phase_y_deg"] - math.degrees(cmath.phase(q[1])) + 180) % 360 - 180
     check(abs(dph) < 1.0, "expansion: force phase Y %g vs linear %g" %
           (ob["phase_y_deg"], math.degrees(cmath.phase(q[1]))))
+r = run("--json", "--set", "transient.forces=[{amplitude: [100 N, 0], frequency: 1x, "
+        "phase: 30 deg}]", "--set", "transient.perturbation.displacement=[0, 0]",
+        "--set", "transient.orbit_revolutions=2")
+check(r.returncode == 0, "forces, expansion samples: exit %d: %s" % (r.returncode, r.stderr))
+if r.returncode == 0 and cf.returncode == 0:
+    sj = json.loads(r.stdout)["transient"]
+    ob = sj["orbits"][0]
+    check(sj["films"]["samples"] == "expansion", "default: transient.films.samples %s" %
+          sj["films"]["samples"])
+    qy = ob["amplitude_y_m"] * cmath.exp(1j * math.radians(ob["phase_y_deg"]))
+    err = abs(qy - q[1])
+    Cb = 70e-6  # florence-five-pad's C_b
+    bound = 0.01 * abs(q[1]) + 0.25 * sj["films"]["tolerance"] * Cb
+    print("1x force response, expansion samples: |Y| %.6g, phase %.4g deg; off the linear "
+          "by %.3g m (%.3g film_tol C_b), bound %.3g m" %
+          (ob["amplitude_y_m"], ob["phase_y_deg"], err,
+           err / (sj["films"]["tolerance"] * Cb), bound))
+    check(err <= bound, "expansion samples: 1x on Y %g m off the linear response, bound %g" %
+          (err, bound))
+    check(sj["film_solves"] * 10 < sj["samples"],
+          "expansion samples: %d film solves for %d samples" % (sj["film_solves"], sj["samples"]))
 
 # released 2 um off the equilibrium with the same force, one segment of
 # 100 ms: the expansion starts at the release state (the static solution's

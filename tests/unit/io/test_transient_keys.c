@@ -8,6 +8,7 @@
 #include "test.h"
 #include "tpjb/io.h"
 #include "tpjb/io_transient.h"
+#include "tpjb/transient.h"
 
 #define TWO_PI (2.0 * TPJB_PI)
 
@@ -145,7 +146,7 @@ int main(void) {
                "t.yaml:8:28: transient.bogus: unknown key (expected one of: duration, "
                "output_interval, speed, journal_mass, initial, perturbation, forces, "
                "orbit_revolutions, checkpoint_interval, rtol, atol, max_steps, rotor_reduction, reduction_cutoff, "
-               "thermal, film_model, film_tol, pad_elasticity, pad_damping_ratio)", ctx);
+               "thermal, film_model, film_tol, sample_films, pad_elasticity, pad_damping_ratio)", ctx);
   expect_error("transient: {duration: 1 s, speed: [[0, 100 rpm], [0, 200 rpm]]}\n",
                NULL,
                "t.yaml:8:51: transient.speed[2][1]: times must increase: 0 s after 0 s",
@@ -159,6 +160,25 @@ int main(void) {
                "revolutions of the duration 0.01 s at 6000 rpm), got 2", ctx);
   expect_error("transient: {duration: 1 s, rtol: 0.5}\n", NULL,
                "t.yaml:8:34: transient.rtol: must be in [1e-14, 0.1], got 0.5", ctx);
+  expect_error("transient: {duration: 1 s, sample_films: cheap}\n", NULL,
+               "t.yaml:8:42: transient.sample_films: expected one of exact, expansion, got "
+               "'cheap'", ctx);
+  /* the samples' films (T17 "Samples"): the films' model unless given */
+  CHECK_STATUS(parse("transient: {duration: 1 s}\n", NULL, 0, &t, ctx), 0);
+  CHECK(t.sample_films == TPJB_TRANSIENT_FILM_EXPANSION);
+  CHECK(tpjb_io_transient_samples_expanded(&t) == 1);
+  CHECK_STATUS(parse("transient: {duration: 1 s, film_model: exact}\n", NULL, 0, &t, ctx), 0);
+  CHECK(t.sample_films == TPJB_TRANSIENT_FILM_EXACT);
+  CHECK(tpjb_io_transient_samples_expanded(&t) == 0);
+  CHECK_STATUS(parse("transient: {duration: 1 s, sample_films: exact}\n", NULL, 0, &t, ctx), 0);
+  CHECK(t.sample_films == TPJB_TRANSIENT_FILM_EXACT && t.film_model == TPJB_TRANSIENT_FILM_EXPANSION);
+  CHECK(tpjb_io_transient_samples_expanded(&t) == 0);
+  {
+    const char *sf[] = {"transient.sample_films=expansion"};
+    CHECK_STATUS(parse("transient: {duration: 1 s, film_model: exact}\n", sf, 1, &t, ctx), 0);
+    CHECK(t.sample_films == TPJB_TRANSIENT_FILM_EXPANSION);
+    CHECK(tpjb_io_transient_samples_expanded(&t) == 0); /* no expansion runs */
+  }
   expect_error("transient: {duration: 1 s, initial: moving}\n", NULL,
                "t.yaml:8:37: transient.initial: expected one of equilibrium, rest, got "
                "'moving'", ctx);
