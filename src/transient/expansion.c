@@ -146,8 +146,10 @@ static void expansion_force(const tr_bearing *B, const double *F0,
   }
 }
 
-void tpjb__tr_chain_force(const tr_bearing *B, double t, double W,
-                          const double *Fex, double *F) {
+/* the chain's force at B's gathered xs, vs and t into F (Fex: the exact
+ * force there, needed when an exact model weighs in) */
+static void chain_force(const tr_bearing *B, double t, double W,
+                        const double *Fex, double *F) {
   const int n = B->map.n;
   double L[TPJB_SYSTEM_MAX_DOFS] = {0}, w[TR_CHAIN];
   load_rows(B, t, L);
@@ -293,11 +295,40 @@ int tpjb__tr_expansion_residual(tpjb_transient *tr, const double *z,
       tpjb__tr_bearing_gather(B, z, w);
       B->fx_valid = 0;
     }
-    if (B->nch) tpjb__tr_chain_force(B, t, W, Fex, B->F);
+    if (B->nch) chain_force(B, t, W, Fex, B->F);
   }
   if (solved) tr->residuals++;
   else tr->fm_expanded++;
   return TPJB_SUCCESS;
+}
+
+/* An output sample from the models (T17d): every bearing's chain force
+ * and its pads' results (expansion_sample.c) at (z, w, t), speed W. */
+int tpjb__tr_sample_expansion(tpjb_transient *tr, const double *z,
+                              const double *w, double t, double W) {
+  if (!tr->fm || !tpjb__tr_expansion_exact_free(tr, t)) return 0;
+  for (int b = 0; b < tr->nb; b++)
+    if (!tr->b[b].pm) return 0;
+  for (int b = 0; b < tr->nb; b++) {
+    tr_bearing *B = &tr->b[b];
+    double wk[TR_CHAIN], Fex[TPJB_SYSTEM_MAX_DOFS] = {0}, hmin;
+    tpjb__tr_bearing_gather(B, z, w);
+    tpjb__tr_chain_weights(B, t, wk);
+    chain_force(B, t, W, Fex, B->F);
+    tpjb__tr_sample_pads(B, wk, W, &hmin);
+    /* a film closed (T14), or at the roughness: the exact films say so */
+    if (!(hmin > 0.0) || (tr->p.h_closed[b] > 0.0 && hmin <= tr->p.h_closed[b]))
+      return 0;
+  }
+  /* the films near closing (T17): the least height now known at each
+   * sample, as from an exact solve */
+  for (int b = 0; b < tr->nb; b++) {
+    tr_bearing *B = &tr->b[b];
+    B->h_last = INFINITY;
+    for (int i = 0; i < tpjb_system_n_pads(B->S); i++)
+      B->h_last = fmin(B->h_last, B->ev[i].h_min);
+  }
+  return 1;
 }
 
 int tpjb__tr_expansion_in_use(const tpjb_transient *tr, double W) {

@@ -1,6 +1,6 @@
-/* The output samples from the film expansion (docs/theory/transient.md
- * T17 "Samples"): a sample between exact solves takes each bearing's
- * force from its blended chain of models (T17b) at the sample's state,
+/* The pads' part of the output samples from the film expansion
+ * (docs/theory/transient.md T17d; the bearing's force, its blended chain
+ * of models T17b, in expansion.c): a sample between exact solves takes
  * each pad's generalized forces from the same blend of the pads' own
  * expansions,
  *
@@ -126,11 +126,7 @@ static void unknown_rest(tpjb_pad_eval *e) {
   e->n_cavitated = 0;
 }
 
-/* bearing B's pads at its gathered xs, vs (time t, speed W) from the
- * chain's models with the weights wk: B->ev; the least h over the pads
- * into *hmin. */
-static void pads_from_models(tr_bearing *B, const double *wk, double W,
-                             double *hmin) {
+void tpjb__tr_sample_pads(tr_bearing *B, const double *wk, double W, double *hmin) {
   const int np = tpjb_system_n_pads(B->S);
   const double p_cav = tpjb_system_conditions(B->S)->p_cav;
   *hmin = INFINITY;
@@ -181,31 +177,4 @@ static void pads_from_models(tr_bearing *B, const double *wk, double W,
     e->p_max_theta = tpjb_film_theta(fl, (int)(kp % (size_t)nx));
     e->p_max_z = tpjb_film_z(fl, (int)(kp / (size_t)nx));
   }
-}
-
-int tpjb__tr_sample_expansion(tpjb_transient *tr, const double *z,
-                              const double *w, double t, double W) {
-  if (!tr->fm || !tpjb__tr_expansion_exact_free(tr, t)) return 0;
-  for (int b = 0; b < tr->nb; b++)
-    if (!tr->b[b].pm) return 0;
-  for (int b = 0; b < tr->nb; b++) {
-    tr_bearing *B = &tr->b[b];
-    double wk[TR_CHAIN], Fex[TPJB_SYSTEM_MAX_DOFS] = {0}, hmin;
-    tpjb__tr_bearing_gather(B, z, w);
-    tpjb__tr_chain_weights(B, t, wk);
-    tpjb__tr_chain_force(B, t, W, Fex, B->F);
-    pads_from_models(B, wk, W, &hmin);
-    /* a film closed (T14), or at the roughness: the exact films say so */
-    if (!(hmin > 0.0) || (tr->p.h_closed[b] > 0.0 && hmin <= tr->p.h_closed[b]))
-      return 0;
-  }
-  /* the films near closing (T17): the least height now known at each
-   * sample, as from an exact solve */
-  for (int b = 0; b < tr->nb; b++) {
-    tr_bearing *B = &tr->b[b];
-    B->h_last = INFINITY;
-    for (int i = 0; i < tpjb_system_n_pads(B->S); i++)
-      B->h_last = fmin(B->h_last, B->ev[i].h_min);
-  }
-  return 1;
 }

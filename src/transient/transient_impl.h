@@ -287,23 +287,23 @@ int tpjb__tr_expansion_residual(tpjb_transient *tr, const double *z,
                                 const double *w, double t, double W,
                                 tpjb_ctx *ctx);
 
-/* the chain's force at B's gathered xs, vs and t, speed W, into F (Fex:
- * the exact force there, read only when an exact model weighs in) */
-void tpjb__tr_chain_force(const tr_bearing *B, double t, double W,
-                          const double *Fex, double *F);
-/* expansion_sample.c: the output samples from the expansion (T17
- * "Samples"). The storage of bearing B (sample_films expansion; at
+/* every bearing's force, pads' forces, h_min, p_max at an output sample
+ * (z, w, t), speed W, from its chain of models (T17d) into B->F, B->xs,
+ * B->vs, B->ev: 1 done, 0 when the sample needs the exact films (a model
+ * is the exact films, or a film within h_closed) */
+int tpjb__tr_sample_expansion(tpjb_transient *tr, const double *z,
+                              const double *w, double t, double W);
+/* expansion_sample.c: the pads' part of the output samples from the
+ * expansion (T17d). The storage of bearing B (sample_films expansion; at
  * create, every size fixed), its release; a new expansion just pushed as
  * chain model k (its exact solve with derivatives just made at B's xs,
- * vs): its pads' part kept; and every bearing's force, pads' forces,
- * h_min, p_max at the sample (z, w, t), speed W, from the models into
- * B->F, B->xs, B->vs, B->ev: 1 done, 0 when the sample needs the exact
- * films (a model is the exact films, or a film within h_closed). */
+ * vs): its pads' part kept; B's pads at its gathered xs, vs, speed W,
+ * from the chain's models with the weights wk into B->ev, the least h
+ * over the pads into *hmin. */
 int tpjb__tr_sample_create(tpjb_transient *tr, tr_bearing *B, tpjb_ctx *ctx);
 void tpjb__tr_sample_destroy(tr_bearing *B, tpjb_ctx *ctx);
 void tpjb__tr_sample_keep(tpjb_transient *tr, tr_bearing *B, int k);
-int tpjb__tr_sample_expansion(tpjb_transient *tr, const double *z,
-                              const double *w, double t, double W);
+void tpjb__tr_sample_pads(tr_bearing *B, const double *wk, double W, double *hmin);
 
 /* plant_transient.c: the bearings' supply plants as states of the DAE
  * (docs/theory/supply.md §6). Every function is a no-op without one. */

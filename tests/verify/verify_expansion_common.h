@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "tpjb/io.h"
 #include "tpjb/tpjb.h"
 
 #define VE_CAP 4096
@@ -56,6 +57,17 @@ static inline double ve_rel_diff(const ve_trace *a, const ve_trace *b, double *m
     }
   if (motion) *motion = s;
   return s > 0.0 ? d / s : INFINITY;
+}
+
+/* the built-in rotor-paper000-w1 with its bearings on 30 x 10 cells (the
+ * transient verifications' coarse mesh) into rc */
+static inline int ve_read_w1_coarse(tpjb_io_rotor_case *rc, tpjb_ctx *ctx) {
+  const int st = tpjb_io_rotor_read("rotor-paper000-w1", NULL, 0, rc, ctx);
+  for (int k = 0; !st && k < rc->rotor.n_supports; k++) {
+    rc->rotor.supports[k].bearing.mesh.nx = 30;
+    rc->rotor.supports[k].bearing.mesh.nz = 10;
+  }
+  return st;
 }
 
 static inline void ve_print_stats(const char *what, const tpjb_transient_stats *st) {

@@ -182,11 +182,7 @@ int main(void) {
 
   printf("2. W1 rotor, Craig-Bampton, 8000 rpm, unbalance, 30 ms\n");
   tpjb_io_rotor_case *rc = malloc(sizeof *rc);
-  CHECK_STATUS(tpjb_io_rotor_read("rotor-paper000-w1", NULL, 0, rc, ctx), 0);
-  for (int k = 0; k < rc->rotor.n_supports; k++) {
-    rc->rotor.supports[k].bearing.mesh.nx = 30;
-    rc->rotor.supports[k].bearing.mesh.nz = 10;
-  }
+  CHECK_STATUS(ve_read_w1_coarse(rc, ctx), 0);
   tpjb_rotor *r = NULL;
   CHECK_STATUS(tpjb_rotor_create(&rc->rotor, ctx, &r), 0);
   CHECK_STATUS(tpjb_rotor_set_speed(r, 8000.0 * RPM, ctx), 0);

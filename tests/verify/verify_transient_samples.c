@@ -43,6 +43,7 @@
 #include "test.h"
 #include "tpjb/io.h"
 #include "tpjb/tpjb.h"
+#include "verify_expansion_common.h"
 
 #define RPM (TPJB_PI / 30.0)
 #define CAP 512
@@ -240,11 +241,7 @@ static void rigid(tpjb_ctx *ctx) {
 
 static void rotor(tpjb_ctx *ctx) {
   tpjb_io_rotor_case *rc = malloc(sizeof *rc);
-  CHECK_STATUS(tpjb_io_rotor_read("rotor-paper000-w1", NULL, 0, rc, ctx), 0);
-  for (int k = 0; k < rc->rotor.n_supports; k++) {
-    rc->rotor.supports[k].bearing.mesh.nx = 30;
-    rc->rotor.supports[k].bearing.mesh.nz = 10;
-  }
+  CHECK_STATUS(ve_read_w1_coarse(rc, ctx), 0);
   tpjb_rotor *r = NULL, *r2 = NULL;
   CHECK_STATUS(tpjb_rotor_create(&rc->rotor, ctx, &r), 0);
   CHECK_STATUS(tpjb_rotor_set_speed(r, 8000.0 * RPM, ctx), 0);
