@@ -212,6 +212,16 @@ static int chain_push(tr_bearing *B, int exact, double t, double tau,
    * that every weight stays in [0, 1] */
   if (B->nch > 1) tau = fmax(tau, B->ct0[B->nch - 1] + B->ctau[B->nch - 1] - t);
   const int k = B->nch++;
+  /* the storage of the samples' part (T17 "Samples"): a slot no other
+   * model of the chain holds */
+  for (int sl = 0; sl < TR_CHAIN; sl++) {
+    int used = 0;
+    for (int j = 0; j < k; j++) used |= B->cslot[j] == sl;
+    if (!used) {
+      B->cslot[k] = sl;
+      break;
+    }
+  }
   B->cexact[k] = exact;
   B->ct0[k] = t;
   B->ctau[k] = tau;
@@ -238,6 +248,7 @@ static void chain_prune(tr_bearing *B, double t) {
   for (int k = drop; k < B->nch; k++) {
     const int d = k - drop;
     B->cexact[d] = B->cexact[k];
+    B->cslot[d] = B->cslot[k];
     B->ct0[d] = B->ct0[k];
     B->ctau[d] = B->ctau[k];
     memcpy(B->cF[d], B->cF[k], sizeof B->cF[d]);
@@ -289,6 +300,35 @@ int tpjb__tr_expansion_residual(tpjb_transient *tr, const double *z,
   if (solved) tr->residuals++;
   else tr->fm_expanded++;
   return TPJB_SUCCESS;
+}
+
+/* An output sample from the models (T17d): every bearing's chain force
+ * and its pads' results (expansion_sample.c) at (z, w, t), speed W. */
+int tpjb__tr_sample_expansion(tpjb_transient *tr, const double *z,
+                              const double *w, double t, double W) {
+  if (!tr->fm || !tpjb__tr_expansion_exact_free(tr, t)) return 0;
+  for (int b = 0; b < tr->nb; b++)
+    if (!tr->b[b].pm) return 0;
+  for (int b = 0; b < tr->nb; b++) {
+    tr_bearing *B = &tr->b[b];
+    double wk[TR_CHAIN], Fex[TPJB_SYSTEM_MAX_DOFS] = {0}, hmin;
+    tpjb__tr_bearing_gather(B, z, w);
+    tpjb__tr_chain_weights(B, t, wk);
+    chain_force(B, t, W, Fex, B->F);
+    tpjb__tr_sample_pads(B, wk, W, &hmin);
+    /* a film closed (T14), or at the roughness: the exact films say so */
+    if (!(hmin > 0.0) || (tr->p.h_closed[b] > 0.0 && hmin <= tr->p.h_closed[b]))
+      return 0;
+  }
+  /* the films near closing (T17): the least height now known at each
+   * sample, as from an exact solve */
+  for (int b = 0; b < tr->nb; b++) {
+    tr_bearing *B = &tr->b[b];
+    B->h_last = INFINITY;
+    for (int i = 0; i < tpjb_system_n_pads(B->S); i++)
+      B->h_last = fmin(B->h_last, B->ev[i].h_min);
+  }
+  return 1;
 }
 
 int tpjb__tr_expansion_in_use(const tpjb_transient *tr, double W) {
@@ -375,7 +415,8 @@ static int renew_at(tpjb_transient *tr, int b, const double *z, const double *w,
   }
   if (st < 0) return st;
   if (B->evalid && (tr->fm_ws || B->eW == W)) observe(tr, B, t);
-  chain_push(B, 0, t, tr->fm_blend, W, B->F);
+  if (chain_push(B, 0, t, tr->fm_blend, W, B->F) && B->pm)
+    tpjb__tr_sample_keep(tr, B, B->nch - 1); /* the samples' part */
   set_latest(tr, B, t, W);
   B->ecentre = xc != NULL; /* about a centre (the static solution, a mean) */
   B->evalid = 1;
