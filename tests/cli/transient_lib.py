@@ -8,6 +8,7 @@ of the plotting libraries."""
 import json
 import math
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -74,15 +75,30 @@ def start_and_wait_checkpoint(argv, folder, timeout=120):
     return p
 
 
+def _signal_after_checkpoint(argv, folder, sig):
+    """Start argv and send sig once its first checkpoint exists. A run that
+    ends before the signal reaches it (a short run, the poller descheduled
+    on a loaded machine) says nothing of a stop: it is run again, in a
+    cleared folder, up to 5 times. Returns the process and its stderr."""
+    for _ in range(5):
+        p = start_and_wait_checkpoint(argv, folder)
+        if p.poll() is None:
+            p.send_signal(sig)
+            err = p.communicate()[1]
+            if p.returncode != 0:  # 0: it ended as the signal came
+                return p, err
+        else:
+            err = p.communicate()[1]
+        print("  (the run ended before the signal: again)")
+        shutil.rmtree(folder, ignore_errors=True)
+    return p, err
+
+
 def kill_after_checkpoint(argv, folder):
     """SIGKILL after the first checkpoint: checks it was killed mid-way;
     returns the checkpoint (JSON)."""
-    p = start_and_wait_checkpoint(argv, folder)
-    finished_early = p.poll() is not None
-    p.send_signal(signal.SIGKILL)
-    p.wait()
-    check(not finished_early and p.returncode == -signal.SIGKILL, "killed mid-way (%s)" %
-          p.returncode)
+    p, _ = _signal_after_checkpoint(argv, folder, signal.SIGKILL)
+    check(p.returncode == -signal.SIGKILL, "killed mid-way (%s)" % p.returncode)
     with open(os.path.join(folder, "checkpoint")) as f:
         return json.load(f)
 
@@ -90,9 +106,7 @@ def kill_after_checkpoint(argv, folder):
 def interrupt_after_checkpoint(argv, folder):
     """SIGINT after the first checkpoint: checks the clean stop (exit 130,
     the message naming --resume); returns the checkpoint (JSON)."""
-    p = start_and_wait_checkpoint(argv, folder)
-    p.send_signal(signal.SIGINT)
-    err = p.communicate()[1]
+    p, err = _signal_after_checkpoint(argv, folder, signal.SIGINT)
     check(p.returncode == 130 and "interrupted" in err and "--resume" in err,
           "SIGINT: exit %s: %s" % (p.returncode, err))
     with open(os.path.join(folder, "checkpoint")) as f:
