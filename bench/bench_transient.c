@@ -49,7 +49,8 @@
 /* BENCH_FILM=expansion: the film expansion (transient.md T17), its
  * tolerance from BENCH_FILM_TOL (the API's 10 rtol without it);
  * BENCH_FILM=default: a case's default, the expansion at film_tol = rtol
- * (T17 "The default"), the rows named with the suffix _default;
+ * (T17 "The default") with the samples from it (T17d), the rows named
+ * with the suffix _default;
  * BENCH_COMPARE=1: one more run with the
  * exact films and the largest difference of the samples (every
  * coordinate over its scale, the rates over scale x rate) */
@@ -59,6 +60,7 @@ static void film_params(tpjb_transient_params *p) {
   if (f && !strcmp(f, "default")) {
     p->film_model = TPJB_TRANSIENT_FILM_EXPANSION;
     p->film_tol = p->rtol;
+    p->sample_films = TPJB_TRANSIENT_FILM_EXPANSION;
   }
   const char *t = getenv("BENCH_FILM_TOL");
   if (t) p->film_tol = atof(t);
