@@ -481,10 +481,15 @@ int tpjb_transient_bearing_last(const tpjb_transient *tr, int b, const double **
   return TPJB_SUCCESS;
 }
 
+/* 1 when the film expansion runs (T17): asked for, and not under JFO, the
+ * plant's states or T18's elastic pads, where the films stay exact */
+static int expansion_runs(const tpjb_transient *tr) {
+  return tr->p.film_model == TPJB_TRANSIENT_FILM_EXPANSION && !tr->jfo && tr->na == 0 &&
+         tr->ne == 0;
+}
+
 int tpjb_transient_samples_expanded(const tpjb_transient *tr) {
-  return tr && tr->p.sample_films == TPJB_TRANSIENT_FILM_EXPANSION &&
-         tr->p.film_model == TPJB_TRANSIENT_FILM_EXPANSION && !tr->jfo &&
-         tr->na == 0 && tr->ne == 0;
+  return tr && tr->p.sample_films == TPJB_TRANSIENT_FILM_EXPANSION && expansion_runs(tr);
 }
 
 int tpjb_transient_n_state(const tpjb_transient *tr) { return tr->m; }
@@ -723,8 +728,7 @@ static int run(tpjb_transient *tr, double t0, const double *x0,
   tr->residuals = tr->jacobians = 0;
   tr->jc_valid = tr->jc_last_reused = 0;
   tr->jc_reused = 0;
-  tr->fm = tr->p.film_model == TPJB_TRANSIENT_FILM_EXPANSION && !tr->jfo &&
-           tr->na == 0 && tr->ne == 0; /* exact with the plant's, T18's states */
+  tr->fm = expansion_runs(tr);
   tr->fm_tol = tr->p.film_tol > 0.0 ? tr->p.film_tol : 10.0 * tr->p.rtol;
   tr->fm_expanded = tr->fm_refresh = tr->fm_checks = tr->fm_samples = 0;
   tr->fm_err = 0.0;
